@@ -5,7 +5,11 @@ add_library(helix_render
   spectrum.cpp
   color.cpp
   microfacet.cpp
-  bsdf.cpp
+  material.cpp
+  bsdfs/conductor.cpp
+  bsdfs/dielectric.cpp
+  bsdfs/diffuse.cpp
+  bsdfs/plastic.cpp
   # Embree scene, lights, camera, sampler, film, integrator, progress.
   camera.cpp
   distribution.cpp

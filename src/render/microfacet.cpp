@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "sampling.h"
 
 namespace helix::render {
-namespace {
-constexpr float kPiF = std::numbers::pi_v<float>;
-}
 
 bool refract(const Vec3f& wi, Vec3f n, float eta, Vec3f* wt, float* eta_relative) {
   float cos_i = dot(n, wi);

@@ -1,7 +1,14 @@
-# Spectral, colour and BSDF tests (chi-square, furnace, energy, colour accuracy).
+# Spectral, colour and BSDF tests (chi-square, furnace, energy, colour accuracy): one
+# file per BSDF model, bsdf_test.cpp for what every model must satisfy.
 helix_unit_test(render_bsdf_tests
   spectrum_test.cpp
+  bsdf_test_support.cpp
   bsdf_test.cpp
+  conductor_test.cpp
+  dielectric_test.cpp
+  diffuse_test.cpp
+  plastic_test.cpp
+  microfacet_test.cpp
   LIBS helix_render)
 
 # Embree scene, sampler, lights, camera, film and integrator tests.

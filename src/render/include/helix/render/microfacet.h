@@ -1,8 +1,8 @@
 #pragma once
-// Trowbridge-Reitz (GGX) microfacet distribution, Fresnel equations and the albedo
-// tables used for multiple-scattering energy compensation. All directions are in the
-// local shading frame: z = normal, x = tangent along the wire (alpha_x = alpha_along),
-// y = across the wire (alpha_y = alpha_across).
+// Trowbridge-Reitz (GGX) microfacet distribution, Fresnel equations, the GGX reflection
+// terms the BSDFs share, and the albedo tables used for multiple-scattering energy
+// compensation. All directions are in the local shading frame: z = normal, x = tangent
+// along the wire (alpha_x = alpha_along), y = across the wire (alpha_y = alpha_across).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -25,6 +25,19 @@ inline Vec3f reflect(const Vec3f& wo, const Vec3f& n) { return -wo + n * (2 * do
 /// Refract wi about n (n on wi's side) with relative IOR eta = eta_t / eta_i.
 /// Returns false on total internal reflection.
 bool refract(const Vec3f& wi, Vec3f n, float eta, Vec3f* wt, float* eta_relative = nullptr);
+/// Mirror direction of wo about the shading normal (perfect specular reflection).
+inline Vec3f reflect_about_normal(const Vec3f& wo) { return {-wo.x, -wo.y, wo.z}; }
+/// Reflection-only models are two-sided: mirror the frame so that wo is above.
+inline void mirror_to_upper(Vec3f& wo, Vec3f& wi) {
+  if (wo.z < 0) {
+    wo.z = -wo.z;
+    wi.z = -wi.z;
+  }
+}
+/// Finite and not in the tangent plane: usable as a sampled direction.
+inline bool valid_direction(const Vec3f& w) {
+  return std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z) && w.z != 0;
+}
 
 // ---------------------------------------------------------------- Fresnel
 
@@ -69,6 +82,30 @@ class TrowbridgeReitz {
  private:
   float ax_ = 0.1f, ay_ = 0.1f;
 };
+
+// ---------------------------------------------------------------- microfacet reflection
+// Shared by the BSDFs with a GGX reflection lobe (conductor, plastic coat and
+// clearcoat); wo and wi above the surface.
+
+/// Half vector of a reflection pair, or false when degenerate (wo = -wi).
+inline bool half_vector(const Vec3f& wo, const Vec3f& wi, Vec3f* wm) {
+  const Vec3f h = wo + wi;
+  const float l2 = length_squared(h);
+  if (!(l2 > 1e-12f)) return false;
+  *wm = h / std::sqrt(l2);
+  return true;
+}
+/// Single-scattering GGX reflection f / F (the Fresnel factor left out):
+/// D(wm) G(wo, wi) / (4 cos(wo) cos(wi)) (Walter et al. 2007, eq. 20).
+inline float microfacet_reflection(const TrowbridgeReitz& d, const Vec3f& wo, const Vec3f& wi, const Vec3f& wm) {
+  return d.D(wm) * d.G(wo, wi) / (4 * wo.z * wi.z);
+}
+/// Density of wi = reflect(wo, wm) for a VNDF-sampled wm: D_visible(wo, wm) / (4 |wo . wm|)
+/// (the Jacobian of the reflection, Walter et al. 2007, eq. 14).
+inline float microfacet_reflection_pdf(const TrowbridgeReitz& d, const Vec3f& wo, const Vec3f& wm) {
+  const float c = std::abs(dot(wo, wm));
+  return c > 0 ? d.D_visible(wo, wm) / (4 * c) : 0.0f;
+}
 
 // ---------------------------------------------------------------- albedo tables
 
