@@ -13,6 +13,7 @@ add_library(helix_render
   # Embree scene, lights, camera, sampler, film, integrator, progress.
   camera.cpp
   distribution.cpp
+  environment_map.cpp
   embree_scene.cpp
   film.cpp
   integrator.cpp

@@ -19,3 +19,9 @@ helix_unit_test(render_tests
   LIBS helix_render)
 # White-box tests of the renderer's private parts (Embree scene, lights, sampler, film).
 target_include_directories(render_tests PRIVATE ${HELIX_SOURCE_DIR}/src/render)
+
+# Environment map: bilinear lookup, uplift round trip, sampling (white-box, private header).
+helix_unit_test(render_environment_tests environment_map_test.cpp LIBS helix_render)
+target_include_directories(render_environment_tests PRIVATE ${HELIX_SOURCE_DIR}/src/render)
+# The tests write small EXR maps; src/image has made the imported target usable by now.
+target_link_libraries(render_environment_tests PRIVATE OpenImageIO::OpenImageIO)
