@@ -1,0 +1,125 @@
+#include "inputs.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <limits>
+
+#include "helix/core/error.h"
+#include "helix/denoise/denoise.h"
+
+namespace helix::denoise {
+namespace {
+
+constexpr float kNoHitDepth = 1e9f;  // Z at or beyond this means nothing was hit (Helix writes 1e10)
+
+const char* why(const std::string& channel) {
+  if (channel.starts_with("half")) return "the two half buffers (means of the even and odd samples)";
+  if (channel.starts_with("variance.")) return "the variance AOVs";
+  if (channel.starts_with("id.")) return "the id AOVs";
+  return "the feature AOVs";
+}
+
+float finite_or_zero(float v) { return std::isfinite(v) ? v : 0.0f; }
+
+/// Copies the named channels of `image` into planes, non-finite values as 0.
+Planes gather(const image::Image& image, std::initializer_list<const char*> names) {
+  Planes out(image.width, image.height, static_cast<int>(names.size()));
+  const std::size_t stride = image.channels.size();
+  int c = 0;
+  for (const char* name : names) {
+    const std::size_t source = static_cast<std::size_t>(image.channel_index(name));
+    float* plane = out.plane(c++);
+    for (std::size_t p = 0; p < out.plane_size(); ++p) plane[p] = finite_or_zero(image.pixels[p * stride + source]);
+  }
+  return out;
+}
+
+std::uint32_t id_bits(float id) {
+  // Ids are small integers stored as floats; -1 (none) and anything else map one to one.
+  if (!std::isfinite(id)) return 0xFFFFFFFEu;
+  const double rounded = std::nearbyint(static_cast<double>(id));
+  if (rounded < -2147483648.0 || rounded > 2147483647.0) return 0xFFFFFFFDu;
+  return static_cast<std::uint32_t>(static_cast<std::int32_t>(rounded));
+}
+
+}  // namespace
+
+const std::vector<std::string>& required_channels() {
+  static const std::vector<std::string> channels = {
+      "R", "G", "B", "half0.R", "half0.G", "half0.B", "half1.R", "half1.G", "half1.B",
+      "variance.R", "variance.G", "variance.B", "albedo.R", "albedo.G", "albedo.B", "N.X", "N.Y", "N.Z", "Z",
+      "variance.albedo", "variance.N", "variance.Z", "id.element", "id.material"};
+  return channels;
+}
+
+void check_inputs(const image::Image& image, const std::string& source) {
+  std::vector<Diagnostic> problems;
+  if (image.width <= 0 || image.height <= 0) {
+    problems.push_back({{source, 0, 0, ""}, fmt::format("image is {}x{}; nothing to denoise", image.width,
+                                                        image.height)});
+  }
+  for (const std::string& channel : required_channels()) {
+    if (!image.has_channel(channel)) {
+      problems.push_back({{source, 0, 0, channel},
+                          fmt::format("missing channel `{}`: the denoiser needs {} (render with Helix into an "
+                                      "EXR; PNG and other display images cannot be denoised)",
+                                      channel, why(channel))});
+    }
+  }
+  if (problems.empty()) {
+    try {
+      image.check_shape();
+    } catch (const std::exception& e) {
+      problems.push_back({{source, 0, 0, ""}, e.what()});
+    }
+  }
+  if (!problems.empty()) throw InputError(std::move(problems));
+}
+
+DenoiseInputs read_inputs(const image::Image& image, bool use_ids) {
+  DenoiseInputs in;
+  in.width = image.width;
+  in.height = image.height;
+  in.half[0] = gather(image, {"half0.R", "half0.G", "half0.B"});
+  in.half[1] = gather(image, {"half1.R", "half1.G", "half1.B"});
+  in.half_variance = gather(image, {"variance.R", "variance.G", "variance.B"});
+  for (float& v : in.half_variance.data) v = 2.0f * std::max(v, 0.0f);
+  in.albedo = gather(image, {"albedo.R", "albedo.G", "albedo.B"});
+  in.normal = gather(image, {"N.X", "N.Y", "N.Z"});
+  in.albedo_variance = gather(image, {"variance.albedo"});
+  in.normal_variance = gather(image, {"variance.N"});
+  in.depth_variance = gather(image, {"variance.Z"});
+  for (Planes* v : {&in.albedo_variance, &in.normal_variance, &in.depth_variance})
+    for (float& x : v->data) x = std::max(x, 0.0f);
+
+  // Depth: pixels where nothing was hit get the farthest hit depth, so that the feature
+  // stays on the scale of the scene (the id guard keeps them apart from hits anyway).
+  in.depth = Planes(image.width, image.height, 1);
+  const std::size_t stride = image.channels.size();
+  const std::size_t z = static_cast<std::size_t>(image.channel_index("Z"));
+  float farthest = 0.0f;
+  for (std::size_t p = 0; p < in.depth.plane_size(); ++p) {
+    const float v = image.pixels[p * stride + z];
+    if (std::isfinite(v) && std::fabs(v) < kNoHitDepth) farthest = std::max(farthest, std::fabs(v));
+  }
+  for (std::size_t p = 0; p < in.depth.plane_size(); ++p) {
+    const float v = image.pixels[p * stride + z];
+    const bool hit = std::isfinite(v) && std::fabs(v) < kNoHitDepth;
+    in.depth.data[p] = hit ? v : farthest;
+    if (!hit) in.depth_variance.data[p] = 0.0f;
+  }
+
+  in.ids.assign(in.depth.plane_size(), 0);
+  if (use_ids) {
+    const std::size_t element = static_cast<std::size_t>(image.channel_index("id.element"));
+    const std::size_t material = static_cast<std::size_t>(image.channel_index("id.material"));
+    for (std::size_t p = 0; p < in.ids.size(); ++p) {
+      in.ids[p] = (static_cast<std::uint64_t>(id_bits(image.pixels[p * stride + element])) << 32) |
+                  id_bits(image.pixels[p * stride + material]);
+    }
+  }
+  return in;
+}
+
+}  // namespace helix::denoise

@@ -1,0 +1,92 @@
+#include "nlm_weights.h"
+
+#include <algorithm>
+
+#include "fast_exp.h"
+
+namespace helix::denoise {
+
+void nlm_weights(const Planes& guide, const Planes& variance, const IdKeys& ids, const Region& region,
+                 const NlmParams& params, std::vector<float>& weights) {
+  const int r = params.window_radius, f = params.patch_radius;
+  const int channels = guide.channels;
+  const int w = region.width(), h = region.height();
+  const std::size_t area = region.area();
+  weights.assign(area * static_cast<std::size_t>(window_size(params)), 0.0f);
+  if (area == 0) return;
+
+  // Local copies with clamped coordinates, so that the inner loops need no bounds tests.
+  const Region local = region.grown(r + f);
+  const Planes g = extract(guide, local);
+  const Planes v = extract(variance, local);
+  const int lw = local.width();
+
+  // The patch-distance image covers region grown by f (the patch), then a box filter of
+  // (2f+1)^2 takes it back to the region.
+  const int pw = w + 2 * f, ph = h + 2 * f;
+  std::vector<float> dist(static_cast<std::size_t>(pw) * ph), rows(static_cast<std::size_t>(w) * ph);
+  const float k2 = params.k * params.k;
+  constexpr float kEps = 1e-10f, kMaxTerm = 1e20f;
+  const float norm = 1.0f / (static_cast<float>(channels) * static_cast<float>((2 * f + 1) * (2 * f + 1)));
+
+  int d = 0;
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx, ++d) {
+      float* out = weights.data() + static_cast<std::size_t>(d) * area;
+      // Pixels of the region whose q = p + d lies in the image, per row: [xa, xb).
+      const int xa = std::max(0, -dx - region.x0), xb = std::min(w, guide.width - dx - region.x0);
+      if (xa >= xb) continue;
+
+      std::fill(dist.begin(), dist.end(), 0.0f);
+      for (int c = 0; c < channels; ++c) {
+        const float* gc = g.plane(c);
+        const float* vc = v.plane(v.channels == channels ? c : 0);
+        for (int y = 0; y < ph; ++y) {
+          // Local coordinates of p (offset r from the local origin) and of q = p + d.
+          const std::size_t rp = static_cast<std::size_t>(y + r) * lw + r;
+          const std::size_t rq = static_cast<std::size_t>(y + r + dy) * lw + (r + dx);
+          const float* __restrict up = gc + rp;
+          const float* __restrict uq = gc + rq;
+          const float* __restrict vp = vc + rp;
+          const float* __restrict vq = vc + rq;
+          float* __restrict row = dist.data() + static_cast<std::size_t>(y) * pw;
+          for (int x = 0; x < pw; ++x) {
+            const float diff = up[x] - uq[x];
+            const float num = diff * diff - (vp[x] + std::min(vp[x], vq[x]));
+            const float den = kEps + k2 * (vp[x] + vq[x]);
+            row[x] += std::min(num / den, kMaxTerm);
+          }
+        }
+      }
+      // Box filter: horizontal sums of 2f+1, then vertical.
+      for (int y = 0; y < ph; ++y) {
+        const float* __restrict src = dist.data() + static_cast<std::size_t>(y) * pw;
+        float* __restrict dst = rows.data() + static_cast<std::size_t>(y) * w;
+        for (int x = 0; x < w; ++x) {
+          float s = 0.0f;
+          for (int i = 0; i <= 2 * f; ++i) s += src[x + i];
+          dst[x] = s;
+        }
+      }
+      for (int y = 0; y < h; ++y) {
+        const int qy = region.y0 + y + dy;
+        if (qy < 0 || qy >= guide.height) continue;
+        float* __restrict o = out + static_cast<std::size_t>(y) * w;
+        for (int x = 0; x < w; ++x) {
+          float s = 0.0f;
+          for (int j = 0; j <= 2 * f; ++j) s += rows[static_cast<std::size_t>(y + j) * w + x];
+          o[x] = exp_nonpositive(-std::max(s * norm, 0.0f));
+        }
+        // The id guard and the image border.
+        const std::size_t pi = static_cast<std::size_t>(region.y0 + y) * guide.width + region.x0;
+        const std::size_t qi = static_cast<std::size_t>(qy) * guide.width + region.x0 + dx;
+        for (int x = 0; x < w; ++x) {
+          const bool inside = x >= xa && x < xb;
+          if (!inside || ids[pi + x] != ids[qi + x]) o[x] = 0.0f;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace helix::denoise

@@ -1,0 +1,30 @@
+#pragma once
+// Weighted first-order regression (NFOR section 4.2). For every pixel p the colour of the
+// pixels q of its window is fitted, by weighted least squares, as an affine function of
+// their (prefiltered) features:
+//
+//   y(q) ~ beta_0(p) + sum_j beta_j(p) (f_j(q) - f_j(p)),   weights w(p, q) from NL-means
+//
+// The weights are "nonlinear" NL-means weights computed on the *other* half buffer
+// (cross-filtering: the weights do not see the noise they average). With the
+// collaborative reconstruction, every window's fit predicts all pixels it covers and a
+// pixel's result is the w-weighted mean of those predictions; without it the result is
+// beta_0(p). The normal equations are Jacobi-scaled, a relative ridge term keeps them
+// regular, and features that do not vary in a window are left out of its fit.
+#include "nlm_weights.h"
+#include "planes.h"
+
+namespace helix::denoise {
+
+struct RegressionParams {
+  NlmParams weights;
+  float ridge = 1e-3f;
+  bool collaborative = true;
+};
+
+/// The regression of `target` (3 channels) on `features` (any count), with weights from
+/// `guide` (3 channels) and `guide_variance`.
+Planes regress(const Planes& target, const Planes& features, const Planes& guide, const Planes& guide_variance,
+               const IdKeys& ids, const RegressionParams& params);
+
+}  // namespace helix::denoise
