@@ -17,7 +17,16 @@ add_library(helix_render
   embree_scene.cpp
   film.cpp
   integrator.cpp
-  lights.cpp
+  light.cpp
+  area_light.cpp
+  distant_light.cpp
+  environment_light.cpp
+  light_sampler.cpp
+  sampling.cpp
+  adaptive.cpp
+  film_output.cpp
+  render_setup.cpp
+  tile_scheduler.cpp
   progress.cpp
   render.cpp
   studio.cpp

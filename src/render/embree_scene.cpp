@@ -1,5 +1,6 @@
 #include "embree_scene.h"
 
+#include <algorithm>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -103,6 +104,11 @@ Vec3f offset_ray_origin(const Vec3f& p, const Vec3f& n) {
     out[i] = std::abs(p[i]) < kOrigin ? p[i] + kFloatScale * n[i] : moved;
   }
   return out;
+}
+
+Vec3f spawn_origin(const SurfaceHit& hit, const Vec3f& direction) {
+  const Vec3f n = dot(direction, hit.ng) > 0 ? hit.ng : -hit.ng;
+  return offset_ray_origin(hit.p + n * hit.p_error, n);
 }
 
 Bounds3d cable_world_bounds(const SceneDescription& scene) {
@@ -476,6 +482,11 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, float t_max) co
   SurfaceHit hit;
   hit.t = rh.ray.tfar;
   hit.p = ray.origin + ray.direction * rh.ray.tfar;
+  // Each coordinate of origin + t dir is rounded at the scale of |origin| + t; the
+  // intersection distance itself carries a few ulps of t. 2^-18 leaves a margin of ~30x
+  // over float epsilon for both.
+  const float reach = std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)}) + rh.ray.tfar;
+  hit.p_error = reach * 0x1p-18f;
   Vec3d ng = xf->vector(Vec3d(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
   ng = length_squared(ng) > 0 ? normalize(ng) : Vec3d(-Vec3d(ray.direction));
   Vec3d ns = ng;

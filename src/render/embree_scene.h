@@ -37,7 +37,15 @@ struct SurfaceHit {
   std::int32_t element_id = -1;
   std::int32_t layer_id = -1;
   bool backdrop = false;
+  /// Bound on the rounding error of p (world units): p is computed as origin + t dir,
+  /// whose error grows with the distances involved, not with |p| alone.
+  float p_error = 0;
 };
+
+/// Origin of a ray leaving the surface at `hit` towards `direction`: p pushed along the
+/// geometric normal, to the side of the direction, past its error bound, then by the
+/// Wachter & Binder ulp offset. Scales with the scene (lengths are in mm here).
+Vec3f spawn_origin(const SurfaceHit& hit, const Vec3f& direction);
 
 /// Wächter & Binder, "A Fast and Robust Method for Avoiding Self-Intersection", Ray
 /// Tracing Gems (2019) ch. 6: move p along the geometric normal n by a fixed number of

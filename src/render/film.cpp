@@ -44,27 +44,22 @@ Sample2 FilterSampler::sample(Sample2 u) const {
   return {(2 * x - 1) * radius_, (2 * y - 1) * radius_};
 }
 
-void PixelState::add(const CameraSample& s, std::uint32_t index) {
-  const double c[3] = {s.radiance.r, s.radiance.g, s.radiance.b};
-  for (int i = 0; i < 3; ++i) {
-    sum[i] += c[i];
-    sum_sq[i] += c[i] * c[i];
-    if (index % 2 == 0) even[i] += c[i];
-  }
+void PixelState::add(const RadianceSample& s, std::uint32_t index) {
+  const float c[3] = {s.radiance.r, s.radiance.g, s.radiance.b};
+  radiance.add(c);
+  if (index % 2 == 0)
+    for (int i = 0; i < 3; ++i) even[i] += c[i];
   alpha += s.alpha;
-  albedo[0] += s.albedo.r;
-  albedo[1] += s.albedo.g;
-  albedo[2] += s.albedo.b;
-  normal[0] += s.normal.x;
-  normal[1] += s.normal.y;
-  normal[2] += s.normal.z;
+  albedo.add({s.albedo.r, s.albedo.g, s.albedo.b});
+  normal.add({s.normal.x, s.normal.y, s.normal.z});
+  depth.add({s.depth});
   if (s.on_catcher) {
     ++catcher_count;
     catcher_unoccluded += s.catcher_unoccluded;
     catcher_visible += s.catcher_visible;
   }
   if (index == 0) {
-    depth = s.depth;
+    first_depth = s.depth;
     element = s.element;
     layer = s.layer;
     material = s.material;
@@ -72,15 +67,14 @@ void PixelState::add(const CameraSample& s, std::uint32_t index) {
   ++samples;
 }
 
-double PixelState::relative_error() const {
-  if (samples < 2) return INFINITY;
-  const double n_even = double((samples + 1) / 2), n_odd = double(samples / 2);
-  const auto lum = [](double r, double g, double b) { return 0.2126 * r + 0.7152 * g + 0.0722 * b; };
-  const double le = lum(even[0], even[1], even[2]) / n_even;
-  const double lo = lum(sum[0] - even[0], sum[1] - even[1], sum[2] - even[2]) / n_odd;
-  const double mean = lum(sum[0], sum[1], sum[2]) / samples;
-  // Two independent half means: the standard error of the full mean is ~ |le - lo| / 2.
-  return 0.5 * std::abs(le - lo) / std::max(std::abs(mean), 0.01);
+double PixelState::even_mean(int c) const {
+  const std::uint32_t n = (samples + 1) / 2;
+  return n ? even[c] / n : 0.0;
+}
+
+double PixelState::odd_mean(int c) const {
+  const std::uint32_t n = samples / 2;
+  return n ? (radiance.sum[c] - even[c]) / n : 0.0;
 }
 
 }  // namespace helix::render

@@ -1,7 +1,10 @@
 #pragma once
-// Unidirectional spectral path tracer with next-event estimation and multiple
-// importance sampling (power heuristic, Veach 1997 ch. 9) for every light type,
-// Russian roulette after settings.russian_roulette_depth and optional clamping.
+// Unidirectional spectral path tracer, laid out as pbrt-v4's PathIntegrator: a camera
+// ray and its first-hit AOVs, then per vertex: light reached by the ray (area lights
+// hit, or the infinite lights when it escapes) weighted by MIS against the light
+// sampling of the previous vertex, next-event estimation (sample_direct), BSDF sampling
+// and Russian roulette. Multiple importance sampling uses the power heuristic (Veach
+// 1997, ch. 9) with one weight for every light, the light choice included.
 #include <cstdint>
 #include <mutex>
 #include <vector>
@@ -11,7 +14,8 @@
 #include "film.h"
 #include "helix/render/bsdf.h"
 #include "helix/render/description.h"
-#include "lights.h"
+#include "light_sampler.h"
+#include "sampler.h"
 
 namespace helix::render {
 
@@ -28,9 +32,11 @@ struct RayRecorder {
   std::vector<RecordedRay> rays;
 };
 
+/// What the integrator reads; all owned elsewhere, shared by every thread.
 struct IntegratorContext {
   const EmbreeScene* scene = nullptr;
   const LightSet* lights = nullptr;
+  const LightSampler* light_sampler = nullptr;
   const std::vector<Material>* materials = nullptr;
   const std::vector<Rgb>* material_albedo = nullptr;
   const Camera* camera = nullptr;
@@ -47,17 +53,39 @@ struct TraceCounters {
   std::size_t record_limit = 0;
 };
 
-/// One camera sample of pixel (x, y) of the full image: a pure function of the scene,
-/// the seed, the pixel and the sample index.
-CameraSample trace_camera_sample(const IntegratorContext& ctx, int x, int y, std::uint32_t sample_index,
-                                 TraceCounters& counters);
+class PathIntegrator {
+ public:
+  explicit PathIntegrator(const IntegratorContext& ctx) : ctx_(ctx) {}
 
-/// Power heuristic with beta = 2.
-inline float power_heuristic(float pdf_a, float pdf_b) {
-  const float a = pdf_a * pdf_a, b = pdf_b * pdf_b;
-  if (!(a > 0)) return 0;
-  if (std::isinf(a)) return 1;
-  return a / (a + b);
-}
+  /// One camera sample of pixel (x, y) of the full image: a pure function of the
+  /// scene, the seed, the pixel and the sample index.
+  RadianceSample sample(int x, int y, std::uint32_t sample_index, TraceCounters& counters) const;
+
+ private:
+  class Tracer;
+  struct Path;
+  /// The previous scattering vertex, for the MIS weight of light the next ray reaches.
+  struct Vertex {
+    LightSampleContext light_ctx;
+    LightDistribution light_choice;
+    float bsdf_pdf = 0;
+    bool specular = true;  // the camera ray counts as specular: no MIS for what it sees
+  };
+
+  float mis_weight(const Vertex& prev, std::uint32_t light, const Vec3f& wi) const;
+  SampledSpectrum light_reached(const Ray& ray, float t_hit, const Vertex& prev, bool camera_ray,
+                                const SampledWavelengths& lambda, RadianceSample& out) const;
+  SampledSpectrum sample_direct(const SurfaceHit& hit, const Bsdf& bsdf, const Frame3f& frame, const Vec3f& wo,
+                                const Vertex& here, SobolSampler& sampler, const SampledWavelengths& lambda,
+                                Tracer& tracer) const;
+  void record_first_hit(const SurfaceHit& hit, std::size_t material, RadianceSample& out) const;
+  void shadow_catcher(const SurfaceHit& hit, const Bsdf& bsdf, const Frame3f& frame, const Vec3f& wo,
+                      SobolSampler& sampler, const SampledWavelengths& lambda, Tracer& tracer,
+                      RadianceSample& out) const;
+  Rgb finish(const SampledSpectrum& L, const SampledWavelengths& lambda, TraceCounters& counters) const;
+  bool compositing() const;
+
+  const IntegratorContext& ctx_;
+};
 
 }  // namespace helix::render

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "helix/core/rng.h"
+#include "sampling.h"
 
 namespace helix::render {
 
@@ -48,10 +49,6 @@ constexpr std::uint32_t sobol_dimension1(std::uint32_t index) {
 }
 
 constexpr float fixed_to_float(std::uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }
-
-struct Sample2 {
-  float x = 0, y = 0;
-};
 
 class SobolSampler {
  public:

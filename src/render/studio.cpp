@@ -48,9 +48,20 @@ geometry::TriangleMesh cyclorama_mesh(const Vec3d& center, const Vec3d& back, do
   return mesh;
 }
 
+geometry::TriangleMesh floor_mesh(const Vec3d& center, double floor_z, double half_size) {
+  geometry::TriangleMesh mesh;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      mesh.positions.push_back(Vec3f(Vec3d{center.x + (i ? half_size : -half_size), center.y + (j ? half_size : -half_size), floor_z}));
+      mesh.normals.push_back({0, 0, 1});
+    }
+  mesh.triangles = {{0, 1, 3}, {0, 3, 2}};  // counter-clockwise seen from above
+  return mesh;
+}
+
 StudioSetup build_studio(const SceneDescription& scene, const Bounds3d& cable_bounds, const Vec3d& view_forward) {
   StudioSetup setup;
-  if (!scene.studio.enabled || cable_bounds.empty()) return setup;
+  if (cable_bounds.empty()) return setup;
   const Vec3d center = cable_bounds.center();
   const Vec3d diag = cable_bounds.diagonal();
   const double size = std::max({diag.x, diag.y, diag.z, 1e-3});
@@ -66,13 +77,17 @@ StudioSetup build_studio(const SceneDescription& scene, const Bounds3d& cable_bo
     const double floor_z = cable_bounds.lower.z - std::max(bd.floor_offset, 0.0);
     const double radius = bd.curve_radius > 0 ? bd.curve_radius : 0.6 * size;
     WorldMesh wm;
-    wm.mesh = cyclorama_mesh(center, back, floor_z, extent_back + 0.15 * size, 6 * size, 4 * size, radius,
-                             radius + 4 * size);
+    if (bd.shape == BackdropDesc::Shape::Floor)
+      wm.mesh = floor_mesh(center, floor_z, kFloorExtent * size);
+    else
+      wm.mesh = cyclorama_mesh(center, back, floor_z, extent_back + 0.15 * size, 6 * size, 4 * size, radius,
+                               radius + 4 * size);
     wm.material = bd.material;
     wm.is_backdrop = true;
     setup.backdrop = std::move(wm);
   }
 
+  if (!scene.studio.enabled) return setup;
   // Softboxes at distance d from the cable centre, aimed at it. Radiance chosen so the
   // irradiance at the centre is about pi * intensity (a white diffuse surface facing
   // the key renders at ~intensity): E ~ L A cos / d^2.

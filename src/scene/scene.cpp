@@ -490,6 +490,7 @@ render::StudioDesc SceneBuilder::parse_studio(const toml::table* table, bool has
 
 render::BackdropDesc SceneBuilder::parse_backdrop(const toml::table* table, std::string& material, Rgb& color) {
   render::BackdropDesc backdrop;
+  backdrop.mode = render::BackdropDesc::Mode::Visible;
   if (!table) return backdrop;
   Reader r(*table, "backdrop", out_);
   if (auto m = r.choice("mode", {"visible", "shadow_catcher", "transparent", "none"})) {
@@ -506,6 +507,8 @@ render::BackdropDesc SceneBuilder::parse_backdrop(const toml::table* table, std:
   } else if (auto c = r.rgb("color", detail::closed(0, 1))) {
     color = *c;
   }
+  if (auto s = r.choice("shape", {"cyclorama", "floor"}))
+    backdrop.shape = *s == "floor" ? render::BackdropDesc::Shape::Floor : render::BackdropDesc::Shape::Cyclorama;
   if (auto v = r.number("floor_offset", detail::non_negative())) backdrop.floor_offset = *v;
   if (auto v = r.number("curve_radius", detail::non_negative())) backdrop.curve_radius = *v;
   return backdrop;

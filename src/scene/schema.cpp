@@ -103,6 +103,7 @@ std::vector<TableSchema> make_schema() {
         {"color", vec3}}},
       {"backdrop",
        {{"mode", kString},
+        {"shape", kString},
         {"material", kString},
         {"color", vec3},
         {"floor_offset", kNumber},

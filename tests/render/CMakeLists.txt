@@ -14,7 +14,8 @@ helix_unit_test(render_bsdf_tests
 # Embree scene, sampler, lights, camera, film and integrator tests.
 helix_unit_test(render_tests
   render_scene_test.cpp
-  render_sampling_test.cpp
+  sampler_test.cpp
+  lights_test.cpp
   render_image_test.cpp
   LIBS helix_render)
 # White-box tests of the renderer's private parts (Embree scene, lights, sampler, film).

@@ -238,7 +238,7 @@ TEST(RenderImage, CancelReturnsPartialImage) {
   EXPECT_TRUE(out.stats.cancelled);
   EXPECT_LT(out.stats.samples, 1000u * 256u);
   EXPECT_TRUE(done);
-  EXPECT_EQ(out.channels.size(), 18u);
+  EXPECT_EQ(out.channels.size(), 27u);
 }
 
 TEST(RenderImage, TimeLimitStopsEarly) {

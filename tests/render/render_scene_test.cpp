@@ -209,6 +209,7 @@ namespace {
 TEST(RenderStudio, CycloramaSitsBelowAndBehindTheCableAndFacesIt) {
   SceneDescription s = test::small_scene();
   s.studio.enabled = true;
+  s.backdrop.mode = BackdropDesc::Mode::Visible;
   s.backdrop.floor_offset = 2;
   const Bounds3d box = cable_world_bounds(s);
   ASSERT_FALSE(box.empty());
@@ -238,11 +239,35 @@ TEST(RenderStudio, CycloramaSitsBelowAndBehindTheCableAndFacesIt) {
     EXPECT_LT(dot(l.position - c, back), max_back);
     EXPECT_GT(l.intensity, 0);
   }
-  // Without the studio nothing is added.
+  // Without the studio the backdrop stays (it does not depend on the softboxes)...
   s.studio.enabled = false;
+  const StudioSetup lights_off = build_studio(s, box, forward);
+  EXPECT_TRUE(lights_off.backdrop);
+  EXPECT_TRUE(lights_off.softboxes.empty());
+  // ...and without a backdrop nothing is added.
+  s.backdrop.mode = BackdropDesc::Mode::None;
   const StudioSetup none = build_studio(s, box, forward);
   EXPECT_FALSE(none.backdrop);
-  EXPECT_TRUE(none.softboxes.empty());
+}
+
+TEST(RenderStudio, PlainFloorIsFlatFacesUpAndReachesPastTheView) {
+  SceneDescription s = test::small_scene();
+  s.backdrop.mode = BackdropDesc::Mode::Visible;
+  s.backdrop.shape = BackdropDesc::Shape::Floor;
+  const Bounds3d box = cable_world_bounds(s);
+  const StudioSetup studio = build_studio(s, box, normalize(Vec3d{0, 1, -0.3}));
+  ASSERT_TRUE(studio.backdrop);
+  const geometry::TriangleMesh& m = studio.backdrop->mesh;
+  const double size = std::max({box.diagonal().x, box.diagonal().y, box.diagonal().z});
+  for (const Vec3f& p : m.positions) {
+    EXPECT_FLOAT_EQ(p.z, float(box.lower.z));
+    EXPECT_GT(std::abs(p.x - box.center().x), 1000 * size);
+  }
+  for (const auto& t : m.triangles) {
+    const Vec3f a = m.positions[t[0]], b = m.positions[t[1]], d = m.positions[t[2]];
+    EXPECT_GT(cross(b - a, d - a).z, 0);
+    EXPECT_EQ(m.normals[t[0]], Vec3f(0, 0, 1));
+  }
 }
 
 }  // namespace

@@ -11,4 +11,10 @@ struct Rgb {
   friend constexpr bool operator==(const Rgb&, const Rgb&) = default;
 };
 
+/// Relative luminance Y of linear Rec.709 RGB (ITU-R BT.709-6, item 3.2).
+inline constexpr float kRec709LuminanceR = 0.2126f, kRec709LuminanceG = 0.7152f, kRec709LuminanceB = 0.0722f;
+constexpr float luminance(const Rgb& c) {
+  return kRec709LuminanceR * c.r + kRec709LuminanceG * c.g + kRec709LuminanceB * c.b;
+}
+
 }  // namespace helix

@@ -141,7 +141,11 @@ struct DistantLightDesc {
 };
 
 struct BackdropDesc {
-  enum class Mode { None, Visible, ShadowCatcher, Transparent } mode = Mode::Visible;
+  /// The scene format's default is Visible; a description built in code has none.
+  enum class Mode { None, Visible, ShadowCatcher, Transparent } mode = Mode::None;
+  /// Cyclorama: the floor bends up into a back wall behind the cable. Floor: a plain
+  /// horizontal plane reaching past every view.
+  enum class Shape { Cyclorama, Floor } shape = Shape::Cyclorama;
   std::uint32_t material = 0;  // index into materials (used when not None)
   double floor_offset = 0;     // gap below the cable's lowest point, mm
   double curve_radius = 0;     // cyclorama bend radius; 0 = automatic from the cable size

@@ -9,8 +9,9 @@
 //   clipped to z_begin <= z <= z_end (cable z) and closed with flat elliptic caps.
 // - Orbit: azimuth 0 looks at the cable from world -y, positive azimuth turns the
 //   camera towards +x; elevation above the xy plane.
-// - The backdrop (BackdropDesc) is part of the studio: it is built only when
-//   studio.enabled, and its back wall is placed opposite the camera.
+// - The backdrop (BackdropDesc) is built whenever its mode is not None, with or
+//   without the studio's softboxes; a cyclorama's back wall is placed opposite the
+//   camera.
 // - Area lights emit but are not in the BVH: they cast no shadows on each other and
 //   are seen by camera rays only with visible_to_camera.
 // - The image is a pure function of the description: per pixel, samples depend only
@@ -59,7 +60,13 @@ struct RenderStats {
 ///                                1e10 where nothing is hit
 ///   id.element id.layer id.material   first-hit ids (sample 0); -1 = none
 ///   sample_count                 samples taken (adaptive sampling)
-///   variance.R variance.G variance.B  variance of the pixel mean estimate
+///   variance.R variance.G variance.B  variance of the pixel mean: the i.i.d. estimate
+///                                scaled by the local ratio of the half-buffer
+///                                estimate to it (5x5 window), since Owen-scrambled
+///                                Sobol points converge faster than i.i.d. samples
+///   half0.R/G/B half1.R/G/B      means of the even- and of the odd-indexed samples
+///   variance.albedo variance.N variance.Z  i.i.d. variance of the mean of each
+///                                feature, averaged over its components
 struct RenderOutput {
   int width = 0, height = 0;            // data window size
   int x0 = 0, y0 = 0;                   // data window origin in the display window

@@ -1,0 +1,120 @@
+#include "tile_scheduler.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "adaptive.h"
+
+namespace helix::render {
+namespace {
+
+constexpr int kTileSize = 16;
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+TileScheduler::TileScheduler(const PathIntegrator& integrator, const RenderSettings& settings,
+                             const PixelWindow& window, const RenderCallbacks& callbacks, RayRecorder* recorder)
+    : integrator_(integrator), settings_(settings), window_(window), callbacks_(callbacks), recorder_(recorder) {
+  for (int ty = 0; ty < window.height; ty += kTileSize)
+    for (int tx = 0; tx < window.width; tx += kTileSize)
+      tiles_.push_back({tx, ty, std::min(tx + kTileSize, window.width), std::min(ty + kTileSize, window.height)});
+  adaptive_ = settings.noise_threshold > 0;
+  max_spp_ = std::uint32_t(std::max(settings.samples_per_pixel, 1));
+  min_spp_ = adaptive_ ? std::clamp<std::uint32_t>(std::uint32_t(std::max(settings.min_samples, 2)), 1, max_spp_) : max_spp_;
+}
+
+bool TileScheduler::should_stop() {
+  if (stop_.load(std::memory_order_relaxed)) return true;
+  if (callbacks_.cancel && callbacks_.cancel->load()) {
+    cancelled_ = true;
+    stop_ = true;
+  } else if (settings_.time_limit_s > 0 && now_s() - start_s_ > settings_.time_limit_s) {
+    stop_ = true;
+  }
+  return stop_;
+}
+
+void TileScheduler::report(bool done) {
+  if (!callbacks_.progress) return;
+  bool expected = false;
+  if (!reporting_.compare_exchange_strong(expected, true)) {
+    if (!done) return;
+    while (reporting_.exchange(true)) {
+    }
+  }
+  const double t = now_s();
+  if (done || t - last_report_s_ >= 0.1) {
+    last_report_s_ = t;
+    ProgressInfo info;
+    info.elapsed_s = t - start_s_;
+    const double planned = double(std::max<std::size_t>(1, std::size_t(window_.width) * std::size_t(window_.height))) * max_spp_;
+    const double d = double(samples_done_.load());
+    info.fraction = done ? 1.0 : std::min(1.0, d / planned);
+    info.samples_per_second = info.elapsed_s > 0 ? d / info.elapsed_s : 0;
+    info.eta_s = info.samples_per_second > 0 && !done ? std::max(0.0, planned - d) / info.samples_per_second : 0;
+    info.done = done;
+    callbacks_.progress(info);
+  }
+  reporting_ = false;
+}
+
+void TileScheduler::record(const std::vector<RecordedRay>& rays) {
+  if (!recorder_ || rays.empty()) return;
+  std::lock_guard lock(recorder_->mutex);
+  const std::size_t room = recorder_->capacity > recorder_->rays.size() ? recorder_->capacity - recorder_->rays.size() : 0;
+  recorder_->rays.insert(recorder_->rays.end(), rays.begin(), rays.begin() + std::ptrdiff_t(std::min(room, rays.size())));
+}
+
+void TileScheduler::render_tile(const Tile& tile, std::vector<PixelState>& pixels, std::uint32_t target) {
+  TraceCounters counters;
+  std::vector<RecordedRay> recorded;
+  if (recorder_) {
+    counters.record = &recorded;
+    counters.record_limit = 4096;
+  }
+  std::uint64_t samples = 0;
+  for (int y = tile.y0; y < tile.y1 && !should_stop(); ++y)
+    for (int x = tile.x0; x < tile.x1; ++x) {
+      PixelState& px = pixels[std::size_t(y) * std::size_t(window_.width) + std::size_t(x)];
+      if (px.converged) continue;
+      for (std::uint32_t i = px.samples; i < target; ++i, ++samples)
+        px.add(integrator_.sample(x + window_.x0, y + window_.y0, i, counters), i);
+      if (px.samples >= max_spp_) px.converged = true;
+    }
+  samples_done_ += samples;
+  rays_ += counters.rays;
+  rejected_ += counters.rejected_samples;
+  record(recorded);
+  report(false);
+}
+
+RenderStats TileScheduler::run(std::vector<PixelState>& pixels) {
+  start_s_ = now_s();
+  // Adaptive: everyone gets min_spp, then rounds of half that; uniform: rounds of 16.
+  const std::uint32_t round = adaptive_ ? std::max<std::uint32_t>(4, min_spp_ / 2) : 16;
+  for (std::uint32_t target = std::min(max_spp_, adaptive_ ? min_spp_ : round);; target = std::min(max_spp_, target + round)) {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles_.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
+      for (std::size_t t = r.begin(); t != r.end(); ++t) render_tile(tiles_[t], pixels, target);
+    });
+    if (stop_ || target >= max_spp_) break;
+    if (adaptive_) update_convergence(pixels, window_.width, window_.height, settings_.noise_threshold, min_spp_);
+    if (std::all_of(pixels.begin(), pixels.end(), [](const PixelState& p) { return p.converged; })) break;
+  }
+  RenderStats stats;
+  stats.time_s = now_s() - start_s_;
+  stats.samples = samples_done_;
+  stats.rays = rays_;
+  stats.cancelled = cancelled_;
+  stats.stopped_early = stop_.load();
+  report(true);
+  return stats;
+}
+
+}  // namespace helix::render
