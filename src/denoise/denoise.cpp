@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 #include "feature_prefilter.h"
 #include "inputs.h"
@@ -19,10 +20,11 @@ namespace {
 /// Albedo (3), normal (3) and depth (1), prefiltered, as one 7-channel buffer.
 Planes prefiltered_features(const DenoiseInputs& in, const DenoiseOptions& options) {
   // Features are far less noisy than colour: a small window and patch suffice.
-  const NlmParams params{std::min(3, options.window_radius), std::min(2, options.patch_radius), 0.5f};
-  const Planes albedo = prefilter_feature(in.albedo, in.albedo_variance, in.ids, params);
-  const Planes normal = prefilter_feature(in.normal, in.normal_variance, in.ids, params);
-  const Planes depth = prefilter_feature(in.depth, in.depth_variance, in.ids, params);
+  const NlmParams params{std::min(3, options.window_radius), std::min(2, options.patch_radius)};
+  constexpr float kBandwidth = 0.5f;
+  const Planes albedo = prefilter_feature(in.albedo, in.albedo_variance, in.ids, params, kBandwidth);
+  const Planes normal = prefilter_feature(in.normal, in.normal_variance, in.ids, params, kBandwidth);
+  const Planes depth = prefilter_feature(in.depth, in.depth_variance, in.ids, params, kBandwidth);
   Planes features(in.width, in.height, 7);
   int c = 0;
   for (const Planes* group : {&albedo, &normal, &depth})
@@ -34,17 +36,17 @@ Planes prefiltered_features(const DenoiseInputs& in, const DenoiseOptions& optio
 Planes run_pipeline(DenoiseInputs& in, const DenoiseOptions& options, DenoiseStats& stats) {
   if (options.repair_fireflies) stats.fireflies = repair_fireflies(in.half, in.half_variance, options.firefly_factor);
   const Planes features = prefiltered_features(in, options);
+  RegressionParams params;
+  params.window = {options.window_radius, options.patch_radius};
+  params.bandwidths = options.bandwidths;
+  params.ridge = options.ridge;
+  params.collaborative = options.collaborative;
+  params.stride = options.fit_stride;
+  // Cross-filtering: each half is regressed with weights computed on the other.
+  std::vector<Planes> a = regress(in.half[0], features, in.half[1], in.half_variance, in.ids, params);
+  std::vector<Planes> b = regress(in.half[1], features, in.half[0], in.half_variance, in.ids, params);
   std::vector<Candidate> candidates;
-  for (const float k : options.bandwidths) {
-    RegressionParams params;
-    params.weights = {options.window_radius, options.patch_radius, k};
-    params.ridge = options.ridge;
-    params.collaborative = options.collaborative;
-    Candidate c;
-    c.a = regress(in.half[0], features, in.half[1], in.half_variance, in.ids, params);
-    c.b = regress(in.half[1], features, in.half[0], in.half_variance, in.ids, params);
-    candidates.push_back(std::move(c));
-  }
+  for (std::size_t k = 0; k < a.size(); ++k) candidates.push_back({std::move(a[k]), std::move(b[k])});
   return select_candidates(candidates, in.half, in.half_variance, in.ids);
 }
 
@@ -95,6 +97,8 @@ image::Image denoise(const image::Image& image, const DenoiseOptions& options, c
                      DenoiseStats* stats) {
   const auto start = std::chrono::steady_clock::now();
   check_inputs(image, source);
+  if (options.bandwidths.empty() || options.window_radius < 1 || options.patch_radius < 0)
+    throw std::invalid_argument("denoise: needs a bandwidth, a window radius >= 1 and a patch radius >= 0");
   DenoiseStats local_stats;
   DenoiseInputs in = read_inputs(image, options.use_ids);
   tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);

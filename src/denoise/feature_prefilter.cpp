@@ -4,12 +4,14 @@
 
 namespace helix::denoise {
 
-Planes prefilter_feature(const Planes& feature, const Planes& variance, const IdKeys& ids, const NlmParams& params) {
+Planes prefilter_feature(const Planes& feature, const Planes& variance, const IdKeys& ids, const NlmParams& params,
+                         float bandwidth) {
   Planes out(feature.width, feature.height, feature.channels);
   const int r = params.window_radius;
   for_each_tile(feature.width, feature.height, [&](const Region& tile) {
-    std::vector<float> weights;
-    nlm_weights(feature, variance, ids, tile, params, weights);
+    thread_local std::vector<std::vector<float>> all_weights;
+    nlm_weights(feature, variance, ids, tile, params, {bandwidth}, all_weights);
+    const std::vector<float>& weights = all_weights[0];
     const Planes local = extract(feature, tile.grown(r));
     const int w = tile.width(), lw = local.width;
     const std::size_t area = tile.area();
@@ -17,9 +19,8 @@ Planes prefilter_feature(const Planes& feature, const Planes& variance, const Id
     int d = 0;
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx, ++d) {
-        const float* wd = weights.data() + static_cast<std::size_t>(d) * area;
         for (int y = 0; y < tile.height(); ++y) {
-          const float* __restrict wr = wd + static_cast<std::size_t>(y) * w;
+          const float* __restrict wr = weights.data() + weight_index(tile, params, 0, y, d);
           float* __restrict tr = total.data() + static_cast<std::size_t>(y) * w;
           for (int x = 0; x < w; ++x) tr[x] += wr[x];
           for (int c = 0; c < feature.channels; ++c) {

@@ -9,6 +9,7 @@
 namespace helix::denoise {
 
 /// NL-means of `feature` with weights from itself and its (one-channel) variance.
-Planes prefilter_feature(const Planes& feature, const Planes& variance, const IdKeys& ids, const NlmParams& params);
+Planes prefilter_feature(const Planes& feature, const Planes& variance, const IdKeys& ids, const NlmParams& params,
+                         float bandwidth);
 
 }  // namespace helix::denoise

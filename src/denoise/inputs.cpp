@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <limits>
+#include <algorithm>
 
 #include "helix/core/error.h"
 #include "helix/denoise/denoise.h"
@@ -20,7 +20,15 @@ const char* why(const std::string& channel) {
   return "the feature AOVs";
 }
 
+// Magnitudes beyond these are not physical; bounding them keeps every sum and square in
+// the filters finite (colour^2 and variance sums below 1e37, feature products below 1e17).
+constexpr float kMaxColour = 1e18f, kMaxVariance = 1e36f, kMaxFeature = 1e8f;
+
 float finite_or_zero(float v) { return std::isfinite(v) ? v : 0.0f; }
+
+void bound(Planes& planes, float lo, float hi) {
+  for (float& v : planes.data) v = std::clamp(v, lo, hi);
+}
 
 /// Copies the named channels of `image` into planes, non-finite values as 0.
 Planes gather(const image::Image& image, std::initializer_list<const char*> names) {
@@ -83,15 +91,17 @@ DenoiseInputs read_inputs(const image::Image& image, bool use_ids) {
   in.height = image.height;
   in.half[0] = gather(image, {"half0.R", "half0.G", "half0.B"});
   in.half[1] = gather(image, {"half1.R", "half1.G", "half1.B"});
+  for (Planes& half : in.half) bound(half, -kMaxColour, kMaxColour);
   in.half_variance = gather(image, {"variance.R", "variance.G", "variance.B"});
-  for (float& v : in.half_variance.data) v = 2.0f * std::max(v, 0.0f);
+  for (float& v : in.half_variance.data) v = 2.0f * std::clamp(v, 0.0f, kMaxVariance);
   in.albedo = gather(image, {"albedo.R", "albedo.G", "albedo.B"});
   in.normal = gather(image, {"N.X", "N.Y", "N.Z"});
+  bound(in.albedo, -kMaxFeature, kMaxFeature);
+  bound(in.normal, -kMaxFeature, kMaxFeature);
   in.albedo_variance = gather(image, {"variance.albedo"});
   in.normal_variance = gather(image, {"variance.N"});
   in.depth_variance = gather(image, {"variance.Z"});
-  for (Planes* v : {&in.albedo_variance, &in.normal_variance, &in.depth_variance})
-    for (float& x : v->data) x = std::max(x, 0.0f);
+  for (Planes* v : {&in.albedo_variance, &in.normal_variance, &in.depth_variance}) bound(*v, 0.0f, kMaxVariance);
 
   // Depth: pixels where nothing was hit get the farthest hit depth, so that the feature
   // stays on the scale of the scene (the id guard keeps them apart from hits anyway).
@@ -101,12 +111,12 @@ DenoiseInputs read_inputs(const image::Image& image, bool use_ids) {
   float farthest = 0.0f;
   for (std::size_t p = 0; p < in.depth.plane_size(); ++p) {
     const float v = image.pixels[p * stride + z];
-    if (std::isfinite(v) && std::fabs(v) < kNoHitDepth) farthest = std::max(farthest, std::fabs(v));
+    if (std::isfinite(v) && std::fabs(v) < kNoHitDepth) farthest = std::max(farthest, std::min(std::fabs(v), kMaxFeature));
   }
   for (std::size_t p = 0; p < in.depth.plane_size(); ++p) {
     const float v = image.pixels[p * stride + z];
     const bool hit = std::isfinite(v) && std::fabs(v) < kNoHitDepth;
-    in.depth.data[p] = hit ? v : farthest;
+    in.depth.data[p] = hit ? std::clamp(v, -kMaxFeature, kMaxFeature) : farthest;
     if (!hit) in.depth_variance.data[p] = 0.0f;
   }
 

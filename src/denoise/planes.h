@@ -6,6 +6,15 @@
 #include <cstdint>
 #include <vector>
 
+// The hot loops are compiled twice, for AVX2 and for the x86-64 baseline, and the loader
+// picks the one the CPU runs. Both give the same bits: neither uses FMA (ISO C++ mode
+// does not contract a * b + c) and the loops keep their order of additions.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define HELIX_DENOISE_HOT [[gnu::target_clones("avx2", "default")]]
+#else
+#define HELIX_DENOISE_HOT
+#endif
+
 namespace helix::denoise {
 
 struct Region {

@@ -11,218 +11,244 @@ namespace {
 
 constexpr int kMaxFeatures = 8;
 constexpr int kMaxUnknowns = kMaxFeatures + 1;  // the constant term and the features
+constexpr int kLanes = 8;                       // partial sums of the dot products
+/// A pixel whose covering windows weigh less than this in all (less than half a pixel
+/// like it) is predicted by its own window instead.
+constexpr float kMinCoverage = 0.5f;
 
-/// Index of (i, j), i <= j, in a packed symmetric n x n matrix.
-constexpr int packed(int i, int j, int n) { return i * n - i * (i - 1) / 2 + (j - i); }
-
-/// Solves the weighted least-squares fit of one pixel from its accumulated normal
-/// equations (packed symmetric `a`, right-hand sides `b` for 3 colour channels, laid out
-/// b[unknown * 3 + channel]). Writes beta the same way.
-void solve_fit(const double* a, const double* b, int n, double ridge, float* beta) {
-  std::array<double, kMaxUnknowns * kMaxUnknowns> m{};
-  std::array<double, kMaxUnknowns> scale{};
-  const double total = a[0];  // sum of weights, >= 1 (the pixel's own weight)
-  for (int i = 0; i < n; ++i) {
-    const double diag = a[packed(i, i, n)];
-    // A feature that does not vary over the window (relative to the weight) is left out.
-    scale[static_cast<std::size_t>(i)] = (i == 0 || diag > 1e-12 * total) ? 1.0 / std::sqrt(diag) : 0.0;
-  }
-  for (int i = 0; i < n; ++i)
-    for (int j = i; j < n; ++j) {
-      const double v = a[packed(i, j, n)] * scale[static_cast<std::size_t>(i)] * scale[static_cast<std::size_t>(j)];
-      m[static_cast<std::size_t>(i * n + j)] = m[static_cast<std::size_t>(j * n + i)] = v;
-    }
-  for (int i = 1; i < n; ++i) {
-    if (scale[static_cast<std::size_t>(i)] == 0.0) {
-      for (int j = 0; j < n; ++j) m[static_cast<std::size_t>(i * n + j)] = m[static_cast<std::size_t>(j * n + i)] = 0.0;
-      m[static_cast<std::size_t>(i * n + i)] = 1.0;
+/// Weighted least squares for one window: solves (A + ridge) beta = b for the 3 colour
+/// channels, with A (n x n, row-major, symmetric) and b (n x 3) its normal equations.
+/// Jacobi scaling makes the ridge relative; features that do not vary over the window
+/// are left out; if the system is singular anyway, beta is the weighted mean.
+template <int N>
+void solve_fit(const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[kMaxUnknowns][3], double ridge,
+               float (&beta)[kMaxUnknowns][3]) {
+  double s[N], m[N][N];
+  const double total = a[0][0];  // sum of weights, > 0
+  for (int i = 0; i < N; ++i) s[i] = (i == 0 || a[i][i] > 1e-12 * total) ? 1.0 / std::sqrt(a[i][i]) : 0.0;
+  for (int i = 0; i < N; ++i)
+    for (int j = 0; j < N; ++j) m[i][j] = a[i][j] * s[i] * s[j];
+  for (int i = 1; i < N; ++i) {
+    if (s[i] == 0.0) {
+      for (int j = 0; j < N; ++j) m[i][j] = m[j][i] = 0.0;
+      m[i][i] = 1.0;
     } else {
-      m[static_cast<std::size_t>(i * n + i)] += ridge;
+      m[i][i] += ridge;
     }
   }
-  // Cholesky factorisation m = L L^T in place (lower triangle).
   bool ok = true;
-  for (int j = 0; j < n && ok; ++j) {
-    double s = m[static_cast<std::size_t>(j * n + j)];
-    for (int k = 0; k < j; ++k) s -= m[static_cast<std::size_t>(j * n + k)] * m[static_cast<std::size_t>(j * n + k)];
-    if (!(s > 1e-300)) {
+  for (int j = 0; j < N; ++j) {  // Cholesky m = L L^T, L in the lower triangle
+    double d = m[j][j];
+    for (int k = 0; k < j; ++k) d -= m[j][k] * m[j][k];
+    if (!(d > 1e-300)) {
       ok = false;
       break;
     }
-    const double l = std::sqrt(s);
-    m[static_cast<std::size_t>(j * n + j)] = l;
-    for (int i = j + 1; i < n; ++i) {
-      double t = m[static_cast<std::size_t>(i * n + j)];
-      for (int k = 0; k < j; ++k) t -= m[static_cast<std::size_t>(i * n + k)] * m[static_cast<std::size_t>(j * n + k)];
-      m[static_cast<std::size_t>(i * n + j)] = t / l;
+    const double l = std::sqrt(d), inv = 1.0 / l;
+    m[j][j] = l;
+    for (int i = j + 1; i < N; ++i) {
+      double t = m[i][j];
+      for (int k = 0; k < j; ++k) t -= m[i][k] * m[j][k];
+      m[i][j] = t * inv;
     }
   }
   for (int c = 0; c < 3; ++c) {
-    std::array<double, kMaxUnknowns> z{};
     bool finite = ok;
     if (ok) {
-      for (int i = 0; i < n; ++i) {  // L z = S b
-        double t = b[i * 3 + c] * scale[static_cast<std::size_t>(i)];
-        for (int k = 0; k < i; ++k) t -= m[static_cast<std::size_t>(i * n + k)] * z[static_cast<std::size_t>(k)];
-        z[static_cast<std::size_t>(i)] = t / m[static_cast<std::size_t>(i * n + i)];
+      double z[N];
+      for (int i = 0; i < N; ++i) {
+        double t = b[i][c] * s[i];
+        for (int k = 0; k < i; ++k) t -= m[i][k] * z[k];
+        z[i] = t / m[i][i];
       }
-      for (int i = n - 1; i >= 0; --i) {  // L^T u = z, beta = S u
-        double t = z[static_cast<std::size_t>(i)];
-        for (int k = i + 1; k < n; ++k) t -= m[static_cast<std::size_t>(k * n + i)] * z[static_cast<std::size_t>(k)];
-        z[static_cast<std::size_t>(i)] = t / m[static_cast<std::size_t>(i * n + i)];
+      for (int i = N - 1; i >= 0; --i) {
+        double t = z[i];
+        for (int k = i + 1; k < N; ++k) t -= m[k][i] * z[k];
+        z[i] = t / m[i][i];
       }
-      for (int i = 0; i < n; ++i) {
-        const double v = z[static_cast<std::size_t>(i)] * scale[static_cast<std::size_t>(i)];
+      for (int i = 0; i < N; ++i) {
+        const double v = z[i] * s[i];
         finite = finite && std::isfinite(v) && std::fabs(v) < 1e30;
-        beta[i * 3 + c] = static_cast<float>(v);
+        beta[i][c] = static_cast<float>(v);
       }
     }
-    if (!finite) {  // the weighted mean
-      for (int i = 0; i < n; ++i) beta[i * 3 + c] = 0.0f;
-      beta[c] = static_cast<float>(b[c] / total);
+    if (!finite) {
+      for (int i = 0; i < N; ++i) beta[i][c] = 0.0f;
+      beta[0][c] = static_cast<float>(b[0][c] / total);
     }
   }
 }
 
-/// Everything one tile needs, gathered once.
+void solve(int n, const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[kMaxUnknowns][3], double ridge,
+           float (&beta)[kMaxUnknowns][3]) {
+  switch (n) {
+    case 1: return solve_fit<1>(a, b, ridge, beta);
+    case 2: return solve_fit<2>(a, b, ridge, beta);
+    case 3: return solve_fit<3>(a, b, ridge, beta);
+    case 4: return solve_fit<4>(a, b, ridge, beta);
+    case 5: return solve_fit<5>(a, b, ridge, beta);
+    case 6: return solve_fit<6>(a, b, ridge, beta);
+    case 7: return solve_fit<7>(a, b, ridge, beta);
+    case 8: return solve_fit<8>(a, b, ridge, beta);
+    default: return solve_fit<9>(a, b, ridge, beta);
+  }
+}
+
+/// What one tile needs, gathered once.
 struct TileFit {
-  Region tile;      // the pixels written
-  Region fitted;    // the pixels whose windows are fitted (tile grown by r if collaborative)
-  Region local;     // fitted grown by r: every q of every window
-  std::vector<float> weights;  // nlm_weights over `fitted`
-  Planes features, target;     // over `local`
-  std::vector<float> beta;     // fitted.area() x (n * 3), beta[(i * 3 + c) * area + p]
+  Region tile;    // the pixels written
+  Region fitted;  // the pixels whose windows may be fitted (the tile grown by r if collaborative)
+  Region local;   // fitted grown by r: every q of every window
+  Planes features, target;  // over `local`
 };
 
-/// Accumulates the normal equations row by row (vectorised over the row) and solves them.
-void fit_windows(TileFit& t, int nf, const RegressionParams& params) {
-  const int r = params.weights.window_radius, n = nf + 1;
-  const int w = t.fitted.width(), lw = t.local.width();
-  const std::size_t area = t.fitted.area();
-  const int na = n * (n + 1) / 2, nb = n * 3;
-  t.beta.assign(area * static_cast<std::size_t>(nb), 0.0f);
+/// One fitted window as columns over its offsets d (padded with zero weight to a
+/// multiple of kLanes): cols = 1, f_j(q) - f_j(p) for each feature, then the 3 target
+/// colours; wcols = w * cols for the first n.
+struct Window {
+  std::vector<float> w, cols, wcols;
+  int padded = 0;
+  const float* col(int i) const { return cols.data() + static_cast<std::size_t>(i) * padded; }
+  const float* wcol(int i) const { return wcols.data() + static_cast<std::size_t>(i) * padded; }
+};
 
-  std::vector<float> acc_a(static_cast<std::size_t>(na) * w), acc_b(static_cast<std::size_t>(nb) * w);
-  std::vector<float> wx(static_cast<std::size_t>(n) * w), xs(static_cast<std::size_t>(n) * w);
-  std::vector<double> a(static_cast<std::size_t>(na)), b(static_cast<std::size_t>(nb));
-  std::vector<float> beta(static_cast<std::size_t>(nb));
-  for (int y = 0; y < t.fitted.height(); ++y) {
-    std::fill(acc_a.begin(), acc_a.end(), 0.0f);
-    std::fill(acc_b.begin(), acc_b.end(), 0.0f);
-    const int ly = y + (t.fitted.y0 - t.local.y0), lx0 = t.fitted.x0 - t.local.x0;
+/// Sum of a[i] * b[i], i < len (a multiple of kLanes), in kLanes partial sums that are
+/// added in a fixed order: vectorises, and gives the same bits on any machine.
+inline double dot(const float* __restrict a, const float* __restrict b, int len) {
+  float part[kLanes] = {};
+  for (int i = 0; i < len; i += kLanes)
+    for (int l = 0; l < kLanes; ++l) part[l] += a[i + l] * b[i + l];
+  double s = 0.0;
+  for (int l = 0; l < kLanes; ++l) s += part[l];
+  return s;
+}
+
+/// Loads the window of fitted pixel (ex, ey) (coordinates in t.fitted).
+HELIX_DENOISE_HOT void load_window(const TileFit& t, const std::vector<float>& weights, const NlmParams& params,
+                                   int ex, int ey, int n, Window& win) {
+  const int r = params.window_radius, nd = window_size(params);
+  win.padded = (nd + kLanes - 1) / kLanes * kLanes;
+  win.w.assign(static_cast<std::size_t>(win.padded), 0.0f);
+  win.cols.assign(static_cast<std::size_t>(win.padded) * (n + 3), 0.0f);
+  win.wcols.resize(static_cast<std::size_t>(win.padded) * n);
+  const int lw = t.local.width();
+  const int lx = ex + (t.fitted.x0 - t.local.x0), ly = ey + (t.fitted.y0 - t.local.y0);
+  const std::size_t lp = static_cast<std::size_t>(ly) * lw + lx;
+  const float* wrow = weights.data() + weight_index(t.fitted, params, ex, ey, 0);
+  const std::size_t stride = static_cast<std::size_t>(t.fitted.width());
+  for (int d = 0; d < nd; ++d) win.w[static_cast<std::size_t>(d)] = wrow[static_cast<std::size_t>(d) * stride];
+  for (int d = 0; d < nd; ++d) win.cols[static_cast<std::size_t>(d)] = 1.0f;
+  for (int j = 1; j < n + 3; ++j) {
+    const bool feature = j < n;
+    const float* plane = feature ? t.features.plane(j - 1) : t.target.plane(j - n);
+    const float centre = feature ? plane[lp] : 0.0f;
+    float* col = win.cols.data() + static_cast<std::size_t>(j) * win.padded;
     int d = 0;
     for (int dy = -r; dy <= r; ++dy) {
-      for (int dx = -r; dx <= r; ++dx, ++d) {
-        const float* __restrict wr = t.weights.data() + static_cast<std::size_t>(d) * area + static_cast<std::size_t>(y) * w;
-        const std::size_t p0 = static_cast<std::size_t>(ly) * lw + lx0;
-        const std::size_t q0 = static_cast<std::size_t>(ly + dy) * lw + lx0 + dx;
-        // xs_0 = 1, xs_j = f_j(q) - f_j(p); wx = w * xs.
-        for (int x = 0; x < w; ++x) {
-          xs[static_cast<std::size_t>(x)] = 1.0f;
-          wx[static_cast<std::size_t>(x)] = wr[x];
-        }
-        for (int j = 1; j < n; ++j) {
-          const float* __restrict f = t.features.plane(j - 1);
-          float* __restrict xj = xs.data() + static_cast<std::size_t>(j) * w;
-          float* __restrict wj = wx.data() + static_cast<std::size_t>(j) * w;
-          for (int x = 0; x < w; ++x) {
-            xj[x] = f[q0 + x] - f[p0 + x];
-            wj[x] = wr[x] * xj[x];
-          }
-        }
-        int e = 0;
-        for (int i = 0; i < n; ++i) {
-          const float* __restrict wi = wx.data() + static_cast<std::size_t>(i) * w;
-          for (int j = i; j < n; ++j, ++e) {
-            const float* __restrict xj = xs.data() + static_cast<std::size_t>(j) * w;
-            float* __restrict s = acc_a.data() + static_cast<std::size_t>(e) * w;
-            for (int x = 0; x < w; ++x) s[x] += wi[x] * xj[x];
-          }
-          for (int c = 0; c < 3; ++c) {
-            const float* __restrict yc = t.target.plane(c) + q0;
-            float* __restrict s = acc_b.data() + static_cast<std::size_t>(i * 3 + c) * w;
-            for (int x = 0; x < w; ++x) s[x] += wi[x] * yc[x];
-          }
-        }
-      }
+      const float* row = plane + static_cast<std::size_t>(ly + dy) * lw + (lx - r);
+      for (int k = 0; k <= 2 * r; ++k, ++d) col[d] = row[k] - centre;
     }
-    for (int x = 0; x < w; ++x) {
-      for (int e = 0; e < na; ++e) a[static_cast<std::size_t>(e)] = acc_a[static_cast<std::size_t>(e) * w + x];
-      for (int e = 0; e < nb; ++e) b[static_cast<std::size_t>(e)] = acc_b[static_cast<std::size_t>(e) * w + x];
-      solve_fit(a.data(), b.data(), n, params.ridge, beta.data());
-      const std::size_t p = static_cast<std::size_t>(y) * w + x;
-      for (int e = 0; e < nb; ++e) t.beta[static_cast<std::size_t>(e) * area + p] = beta[static_cast<std::size_t>(e)];
+  }
+  for (int i = 0; i < n; ++i) {
+    const float* __restrict c = win.col(i);
+    float* __restrict wc = win.wcols.data() + static_cast<std::size_t>(i) * win.padded;
+    for (int d = 0; d < win.padded; ++d) wc[d] = win.w[static_cast<std::size_t>(d)] * c[d];
+  }
+}
+
+/// The normal equations of a loaded window, solved.
+HELIX_DENOISE_HOT void fit_window(const Window& win, int n, double ridge, float (&beta)[kMaxUnknowns][3]) {
+  double a[kMaxUnknowns][kMaxUnknowns] = {}, b[kMaxUnknowns][3] = {};
+  for (int i = 0; i < n; ++i) {
+    for (int j = i; j < n; ++j) a[i][j] = a[j][i] = dot(win.wcol(i), win.col(j), win.padded);
+    for (int c = 0; c < 3; ++c) b[i][c] = dot(win.wcol(i), win.col(n + c), win.padded);
+  }
+  solve(n, a, b, ridge, beta);
+}
+
+/// Collaborative reconstruction: the fit of window p predicts every q of the window,
+/// and adds w(p, q) * prediction to q's sums if q is in the tile.
+void scatter_predictions(const TileFit& t, const Window& win, int n, const float (&beta)[kMaxUnknowns][3],
+                         const NlmParams& params, int px, int py, std::vector<float>& sum, std::vector<float>& total) {
+  const int r = params.window_radius, tw = t.tile.width();
+  int d = 0;
+  for (int dy = -r; dy <= r; ++dy) {
+    const int qy = py + dy;
+    for (int dx = -r; dx <= r; ++dx, ++d) {
+      const int qx = px + dx;
+      const float w = win.w[static_cast<std::size_t>(d)];
+      if (w == 0.0f || qx < t.tile.x0 || qx >= t.tile.x1 || qy < t.tile.y0 || qy >= t.tile.y1) continue;
+      const std::size_t q = static_cast<std::size_t>(qy - t.tile.y0) * tw + (qx - t.tile.x0);
+      for (int c = 0; c < 3; ++c) {
+        float pred = beta[0][c];
+        for (int i = 1; i < n; ++i) pred += beta[i][c] * win.col(i)[d];
+        sum[static_cast<std::size_t>(c) * t.tile.area() + q] += w * pred;
+      }
+      total[q] += w;
     }
   }
 }
 
-/// Collaborative reconstruction: each pixel of the tile is the weighted mean of the
-/// predictions of every fitted window that covers it.
-void gather_predictions(const TileFit& t, int nf, const RegressionParams& params, Planes& out) {
-  const int r = params.weights.window_radius, n = nf + 1;
-  const int fw = t.fitted.width(), lw = t.local.width(), w = t.tile.width();
-  const std::size_t area = t.fitted.area();
-  std::vector<float> sum(static_cast<std::size_t>(3) * w), total(static_cast<std::size_t>(w));
-  for (int y = t.tile.y0; y < t.tile.y1; ++y) {
-    std::fill(sum.begin(), sum.end(), 0.0f);
-    std::fill(total.begin(), total.end(), 0.0f);
-    int d = 0;
-    for (int dy = -r; dy <= r; ++dy) {
-      for (int dx = -r; dx <= r; ++dx, ++d) {
-        // q = (x, y) in the tile, p = q - d must be a fitted pixel.
-        const int py = y - dy;
-        if (py < t.fitted.y0 || py >= t.fitted.y1) continue;
-        const int xa = std::max(t.tile.x0, t.fitted.x0 + dx), xb = std::min(t.tile.x1, t.fitted.x1 + dx);
-        for (int x = xa; x < xb; ++x) {
-          const std::size_t p = static_cast<std::size_t>(py - t.fitted.y0) * fw + (x - dx - t.fitted.x0);
-          const float wpq = t.weights[static_cast<std::size_t>(d) * area + p];
-          if (wpq == 0.0f) continue;
-          const std::size_t lq = static_cast<std::size_t>(y - t.local.y0) * lw + (x - t.local.x0);
-          const std::size_t lp = static_cast<std::size_t>(py - t.local.y0) * lw + (x - dx - t.local.x0);
-          std::array<float, kMaxUnknowns> xs{};
-          xs[0] = 1.0f;
-          for (int j = 1; j < n; ++j) xs[static_cast<std::size_t>(j)] = t.features.plane(j - 1)[lq] - t.features.plane(j - 1)[lp];
-          for (int c = 0; c < 3; ++c) {
-            float pred = 0.0f;
-            for (int i = 0; i < n; ++i) pred += t.beta[static_cast<std::size_t>(i * 3 + c) * area + p] * xs[static_cast<std::size_t>(i)];
-            sum[static_cast<std::size_t>(c * w + (x - t.tile.x0))] += wpq * pred;
-          }
-          total[static_cast<std::size_t>(x - t.tile.x0)] += wpq;
-        }
+void regress_tile(const TileFit& t, const std::vector<float>& weights, int n, const RegressionParams& params,
+                  Planes& out) {
+  thread_local Window win;
+  thread_local std::vector<float> sum, total;
+  const std::size_t area = t.tile.area();
+  float beta[kMaxUnknowns][3];
+  const int stride = params.collaborative ? std::max(1, params.stride) : 1;
+  if (!params.collaborative) {
+    for (int y = t.tile.y0; y < t.tile.y1; ++y)
+      for (int x = t.tile.x0; x < t.tile.x1; ++x) {
+        load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
+        fit_window(win, n, params.ridge, beta);
+        for (int c = 0; c < 3; ++c) out.at(c, x, y) = beta[0][c];
+      }
+    return;
+  }
+  sum.assign(area * 3, 0.0f);
+  total.assign(area, 0.0f);
+  // Windows are fitted at every stride-th pixel of the image in x and y (fixed
+  // positions, so that neighbouring tiles fit the same windows).
+  const int y0 = (t.fitted.y0 + stride - 1) / stride * stride, x0 = (t.fitted.x0 + stride - 1) / stride * stride;
+  for (int y = y0; y < t.fitted.y1; y += stride)
+    for (int x = x0; x < t.fitted.x1; x += stride) {
+      load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
+      fit_window(win, n, params.ridge, beta);
+      scatter_predictions(t, win, n, beta, params.window, x, y, sum, total);
+    }
+  for (int y = t.tile.y0; y < t.tile.y1; ++y)
+    for (int x = t.tile.x0; x < t.tile.x1; ++x) {
+      const std::size_t q = static_cast<std::size_t>(y - t.tile.y0) * t.tile.width() + (x - t.tile.x0);
+      if (total[q] >= kMinCoverage) {
+        for (int c = 0; c < 3; ++c) out.at(c, x, y) = sum[static_cast<std::size_t>(c) * area + q] / total[q];
+      } else {
+        // No fitted window that looks like this pixel covers it (a thin wire between
+        // the fitted rows and columns, a pixel unlike its neighbours): its own fit.
+        load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
+        fit_window(win, n, params.ridge, beta);
+        for (int c = 0; c < 3; ++c) out.at(c, x, y) = beta[0][c];
       }
     }
-    for (int x = 0; x < w; ++x)
-      for (int c = 0; c < 3; ++c)
-        out.at(c, t.tile.x0 + x, y) = sum[static_cast<std::size_t>(c * w + x)] / total[static_cast<std::size_t>(x)];
-  }
 }
 
 }  // namespace
 
-Planes regress(const Planes& target, const Planes& features, const Planes& guide, const Planes& guide_variance,
-               const IdKeys& ids, const RegressionParams& params) {
+std::vector<Planes> regress(const Planes& target, const Planes& features, const Planes& guide,
+                            const Planes& guide_variance, const IdKeys& ids, const RegressionParams& params) {
   if (features.channels > kMaxFeatures) throw std::invalid_argument("regress: too many features");
-  const int width = target.width, height = target.height, nf = features.channels;
-  const int r = params.weights.window_radius;
-  Planes out(width, height, 3);
+  const int width = target.width, height = target.height, n = features.channels + 1;
+  const int r = params.window.window_radius;
+  std::vector<Planes> out(params.bandwidths.size(), Planes(width, height, 3));
   for_each_tile(width, height, [&](const Region& tile) {
     TileFit t;
     t.tile = tile;
     t.fitted = params.collaborative ? tile.grown(r).clipped(width, height) : tile;
     t.local = t.fitted.grown(r);
-    nlm_weights(guide, guide_variance, ids, t.fitted, params.weights, t.weights);
+    thread_local std::vector<std::vector<float>> weights;
+    nlm_weights(guide, guide_variance, ids, t.fitted, params.window, params.bandwidths, weights);
     t.features = extract(features, t.local);
     t.target = extract(target, t.local);
-    fit_windows(t, nf, params);
-    if (params.collaborative) {
-      gather_predictions(t, nf, params, out);
-    } else {
-      const std::size_t area = t.fitted.area();
-      for (int y = 0; y < tile.height(); ++y)
-        for (int x = 0; x < tile.width(); ++x)
-          for (int c = 0; c < 3; ++c)
-            out.at(c, tile.x0 + x, tile.y0 + y) = t.beta[static_cast<std::size_t>(c) * area + static_cast<std::size_t>(y) * tile.width() + x];
-    }
+    for (std::size_t k = 0; k < params.bandwidths.size(); ++k) regress_tile(t, weights[k], n, params, out[k]);
   });
   return out;
 }

@@ -11,20 +11,26 @@
 // pixel's result is the w-weighted mean of those predictions; without it the result is
 // beta_0(p). The normal equations are Jacobi-scaled, a relative ridge term keeps them
 // regular, and features that do not vary in a window are left out of its fit.
+#include <vector>
+
 #include "nlm_weights.h"
 #include "planes.h"
 
 namespace helix::denoise {
 
 struct RegressionParams {
-  NlmParams weights;
+  NlmParams window;
+  std::vector<float> bandwidths = {0.5f, 1.0f};  // one result per NL-means bandwidth k
   float ridge = 1e-3f;
   bool collaborative = true;
+  /// Collaborative only: windows are fitted at every stride-th pixel in x and y, and a
+  /// pixel no such window covers (with its ids) gets its own.
+  int stride = 2;
 };
 
-/// The regression of `target` (3 channels) on `features` (any count), with weights from
-/// `guide` (3 channels) and `guide_variance`.
-Planes regress(const Planes& target, const Planes& features, const Planes& guide, const Planes& guide_variance,
-               const IdKeys& ids, const RegressionParams& params);
+/// The regression of `target` (3 channels) on `features` (at most 8), with weights from
+/// `guide` (3 channels) and `guide_variance`: one 3-channel result per bandwidth.
+std::vector<Planes> regress(const Planes& target, const Planes& features, const Planes& guide,
+                            const Planes& guide_variance, const IdKeys& ids, const RegressionParams& params);
 
 }  // namespace helix::denoise

@@ -46,6 +46,9 @@ struct DenoiseOptions {
   /// Each prediction is averaged over every regression window that covers the pixel
   /// (the collaborative reconstruction NFOR takes from Moon et al. 2014).
   bool collaborative = true;
+  /// With collaborative reconstruction, fit windows at every stride-th pixel in x and y
+  /// only (each pixel is still predicted by about (2r+1)^2 / stride^2 windows); 1 = all.
+  int fit_stride = 2;
   /// Ridge term of the regression, relative to the (Jacobi-scaled) normal equations.
   float ridge = 1e-3f;
   /// A half-buffer value is a firefly when its luminance exceeds this many times the
