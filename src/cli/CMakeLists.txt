@@ -10,11 +10,12 @@ add_library(helix_app STATIC
   cmd_batch.cpp
   cmd_compare.cpp
   cmd_bench.cpp
+  cmd_denoise.cpp
 )
 target_include_directories(helix_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(helix_app PRIVATE HELIX_VERSION="${PROJECT_VERSION}"
   HELIX_DEFAULT_MATERIALS_DIR="${HELIX_SOURCE_DIR}/materials")
-target_link_libraries(helix_app PUBLIC helix_scene helix_cable helix_geometry helix_render helix_image
+target_link_libraries(helix_app PUBLIC helix_scene helix_cable helix_geometry helix_render helix_image helix_denoise
   CLI11::CLI11 fmt::fmt PRIVATE helix_options)
 
 add_executable(helix main.cpp)

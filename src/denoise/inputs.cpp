@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <utility>
 
 #include "helix/core/error.h"
 #include "helix/denoise/denoise.h"
@@ -14,10 +15,11 @@ namespace {
 constexpr float kNoHitDepth = 1e9f;  // Z at or beyond this means nothing was hit (Helix writes 1e10)
 
 const char* why(const std::string& channel) {
+  if (channel == "R" || channel == "G" || channel == "B") return "the beauty";
   if (channel.starts_with("half")) return "the two half buffers (means of the even and odd samples)";
   if (channel.starts_with("variance.")) return "the variance AOVs";
-  if (channel.starts_with("id.")) return "the id AOVs";
-  return "the feature AOVs";
+  if (channel.starts_with("id.")) return "the element and material ids";
+  return "the albedo, normal and depth AOVs";
 }
 
 // Magnitudes beyond these are not physical; bounding them keeps every sum and square in
@@ -67,13 +69,21 @@ void check_inputs(const image::Image& image, const std::string& source) {
     problems.push_back({{source, 0, 0, ""}, fmt::format("image is {}x{}; nothing to denoise", image.width,
                                                         image.height)});
   }
+  // One diagnostic per kind of AOV, listing its missing channels.
+  std::vector<std::pair<std::string, std::vector<std::string>>> missing;  // reason, channels
   for (const std::string& channel : required_channels()) {
-    if (!image.has_channel(channel)) {
-      problems.push_back({{source, 0, 0, channel},
-                          fmt::format("missing channel `{}`: the denoiser needs {} (render with Helix into an "
-                                      "EXR; PNG and other display images cannot be denoised)",
-                                      channel, why(channel))});
-    }
+    if (image.has_channel(channel)) continue;
+    const std::string reason = why(channel);
+    if (missing.empty() || missing.back().first != reason) missing.push_back({reason, {}});
+    missing.back().second.push_back(channel);
+  }
+  for (const auto& [reason, channels] : missing) {
+    std::string list;
+    for (const std::string& c : channels) list += (list.empty() ? "" : ", ") + c;
+    problems.push_back({{source, 0, 0, channels.front()},
+                        fmt::format("missing channel{} {}: the denoiser needs {}; render with Helix to an EXR "
+                                    "(a PNG or other display image cannot be denoised)",
+                                    channels.size() > 1 ? "s" : "", list, reason)});
   }
   if (problems.empty()) {
     try {

@@ -1,0 +1,56 @@
+// `helix denoise IN.exr -o OUT.exr`: denoise a Helix render written earlier (or merged
+// from parts) with NFOR; see helix/denoise/denoise.h for the channels it needs.
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <memory>
+
+#include "app.h"
+#include "command.h"
+#include "helix/denoise/denoise.h"
+#include "helix/image/image.h"
+
+namespace helix::cli {
+
+Command add_denoise_command(CLI::App& root) {
+  struct Options {
+    std::filesystem::path input, output;
+    int threads = 0;
+    bool half = false;
+    bool quiet = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* app = root.add_subcommand(
+      "denoise", "Denoise a Helix EXR (needs the half-buffer, variance, feature and id AOVs)");
+  app->add_option("input", options->input, "Helix render (.exr) with half0.*, half1.*, variance.*, albedo, N, Z, id.*")
+      ->required();
+  app->add_option("-o,--output", options->output,
+                  "Output EXR: R G B = denoised, noisy.R/G/B/A = the input's beauty, other channels kept")
+      ->required();
+  app->add_option("--threads", options->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
+  app->add_flag("--half", options->half, "Write 16-bit half floats (default: 32-bit float)");
+  app->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
+
+  return {app, [options] {
+            const std::string ext = options->output.extension().string();
+            if (ext != ".exr" && ext != ".EXR")
+              throw option_error("--output", fmt::format("`{}` is not an .exr file: the denoised render keeps its "
+                                                         "AOVs, which only EXR holds",
+                                                         options->output.string()));
+            const image::Image in = image::read_image(options->input);
+            denoise::DenoiseOptions settings;
+            settings.threads = options->threads;
+            denoise::DenoiseStats stats;
+            const image::Image out = denoise::denoise(in, settings, options->input.string(), &stats);
+            if (!options->output.parent_path().empty()) std::filesystem::create_directories(options->output.parent_path());
+            image::ExrOptions exr;
+            exr.pixel_type = options->half ? image::ExrPixelType::kHalf : image::ExrPixelType::kFloat;
+            image::write_exr(out, options->output, exr);
+            if (!options->quiet)
+              std::fprintf(stderr, "helix: wrote %s (%dx%d, %zu fireflies repaired, %.2f s)\n",
+                           options->output.string().c_str(), out.width, out.height, stats.fireflies, stats.time_s);
+            return kExitOk;
+          }};
+}
+
+}  // namespace helix::cli
