@@ -6,7 +6,7 @@ JOBS       ?= $(shell nproc)
 CMAKE_FLAGS ?=
 HELIX       = $(BUILD)/src/cli/helix
 
-.PHONY: all bootstrap build test test-sanitize render gallery bench update-references clean
+.PHONY: all bootstrap build test test-sanitize render gallery bench bench-cycles update-references clean
 
 all: build
 
@@ -44,6 +44,14 @@ gallery: build
 
 bench: build
 	$(HELIX) bench scenes/default.toml
+
+# Helix against Blender Cycles on the bench rope, side by side (tests/bench/side_by_side/
+# README.md; about 15 minutes on 2 cores). Needs `apt-get install blender python3-openimageio`
+# (not in bootstrap: a benchmark tool, no test needs it); prints "skipped" without Blender.
+# More options: make bench-cycles BENCH_CYCLES_ARGS="--reuse-refs --adaptive 0.01".
+BENCH_CYCLES_ARGS ?=
+bench-cycles: build
+	/usr/bin/python3 tests/bench/side_by_side/side_by_side.py --helix $(HELIX) --out out/side_by_side $(BENCH_CYCLES_ARGS)
 
 update-references: build
 	cd $(BUILD) && HELIX_UPDATE_REFERENCES=1 ctest --output-on-failure -R '[Rr]egression'

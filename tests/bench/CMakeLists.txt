@@ -7,3 +7,15 @@ if(HELIX_BUILD_BENCHMARKS)
     target_link_libraries(render_bench PRIVATE helix_render benchmark::benchmark helix_options)
   endif()
 endif()
+
+# The side-by-side benchmark against Blender Cycles (side_by_side/README.md). Label
+# `benchmark`: `make test` (ctest -LE benchmark) leaves it out; run it with
+# `ctest -L benchmark -V` or `make bench-cycles`. Without Blender it prints
+# "skipped: blender not found", which ctest reports as skipped.
+if(TARGET helix)
+  add_test(NAME side_by_side_cycles
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/side_by_side/side_by_side.py --helix $<TARGET_FILE:helix>
+            --out ${CMAKE_CURRENT_BINARY_DIR}/side_by_side --reuse-refs)
+  set_tests_properties(side_by_side_cycles PROPERTIES
+    LABELS benchmark TIMEOUT 7200 RUN_SERIAL TRUE SKIP_REGULAR_EXPRESSION "skipped: ")
+endif()
