@@ -36,6 +36,8 @@ void add_render_options(CLI::App& app, RenderRequest& r, std::string& crop) {
   app.add_flag("--preview", r.preview, "Fast low-quality look: fewer samples, half size, short paths");
   app.add_flag("-q,--quiet", r.quiet, "No progress bar or warnings");
   app.add_option("--ocio", r.ocio_config, "OpenColorIO config for PNG/JPEG output (default: $OCIO, else Helix's own)");
+  app.add_flag("--denoise,!--no-denoise", r.denoise,
+               "Denoise (NFOR) before writing: EXR RGBA and PNG denoised, the raw beauty kept as noisy.R/G/B/A");
   add_set_option(app, r.overrides);
 }
 
@@ -64,8 +66,10 @@ Command add_render_command(CLI::App& root) {
               std::printf("%s\n", to_json(summary, summary.cancelled ? "cancelled" : "ok").c_str());
             } else if (!options->request.quiet) {
               for (const auto& o : summary.outputs) std::fprintf(stderr, "helix: wrote %s\n", o.string().c_str());
-              std::fprintf(stderr, "helix: %dx%d, %.1f samples/pixel, %.2f s%s\n", summary.width, summary.height,
-                           summary.samples_per_pixel, summary.render_time_s,
+              const std::string denoised =
+                  summary.denoise_time_s > 0 ? fmt::format(" + {:.2f} s denoising", summary.denoise_time_s) : "";
+              std::fprintf(stderr, "helix: %dx%d, %.1f samples/pixel, %.2f s%s%s\n", summary.width, summary.height,
+                           summary.samples_per_pixel, summary.render_time_s, denoised.c_str(),
                            summary.cancelled ? " (interrupted: partial image)" : "");
             }
             return summary.cancelled ? kExitFailure : kExitOk;

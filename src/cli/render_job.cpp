@@ -10,6 +10,7 @@
 
 #include "app.h"
 #include "assemble.h"
+#include "helix/denoise/denoise.h"
 #include "helix/image/color_management.h"
 #include "helix/image/image.h"
 #include "helix/render/render.h"
@@ -158,6 +159,15 @@ RenderSummary render_scene(const RenderRequest& request, const std::atomic<bool>
     img.metadata["helix:full_size"] = fmt::format("{}x{}", output.full_width, output.full_height);
   }
   if (output.stats.cancelled) img.metadata["helix:incomplete"] = "cancelled";
+  // TODO(scene): default from the scene's render.denoise once the scene format has it.
+  if (request.denoise.value_or(false)) {
+    denoise::DenoiseOptions options;
+    options.threads = description.settings.threads;
+    denoise::DenoiseStats stats;
+    img = denoise::denoise(img, options, request.scene.string() + " (rendered image)", &stats);
+    summary.denoise_time_s = stats.time_s;
+    img.metadata["helix:denoise_time_s"] = fmt::format("{:.3f}", stats.time_s);
+  }
 
   const bool transparent = description.backdrop.mode == render::BackdropDesc::Mode::Transparent ||
                            description.backdrop.mode == render::BackdropDesc::Mode::ShadowCatcher;

@@ -27,6 +27,9 @@ struct RenderRequest {
   bool preview = false;
   bool quiet = false;
   std::filesystem::path ocio_config;  // --ocio
+  /// --denoise / --no-denoise: EXR RGBA and PNG denoised (NFOR), the raw beauty kept as
+  /// noisy.*. Unset: the scene's choice (off until the scene format has render.denoise).
+  std::optional<bool> denoise;
 };
 
 struct RenderSummary {
@@ -38,6 +41,7 @@ struct RenderSummary {
   std::uint64_t samples = 0;
   double samples_per_pixel = 0;
   double render_time_s = 0;
+  double denoise_time_s = 0;  // 0 when not denoised
   double total_time_s = 0;
   bool cancelled = false;
 };

@@ -121,4 +121,20 @@ TEST(DenoiseCli, BadInputIsExitTwoAndWritesNothing) {
   EXPECT_EQ(files, 3);  // plain.exr, picture.png and in.exr: no temporary left behind
 }
 
+TEST(DenoiseCli, RenderWithDenoiseKeepsTheNoisyBeauty) {
+  const fs::path dir = fresh_dir("render_denoise");
+  const fs::path scene = fs::path(HELIX_SOURCE_DIR) / "tests/cli/scenes/strand.toml";
+  const std::string size = " --spp 4 --width 48 --height 32 -q";
+  const Result on = run_helix("render " + quote(scene) + " -o " + quote(dir / "on") + size + " --denoise");
+  ASSERT_EQ(on.exit_code, 0) << on.out;
+  const helix::image::Image denoised = helix::image::read_image(dir / "on.exr");
+  EXPECT_TRUE(denoised.has_channel("noisy.R"));
+  EXPECT_EQ(denoised.metadata.count("helix:denoiser"), 1u);
+  EXPECT_TRUE(fs::exists(dir / "on.png"));
+
+  const Result off = run_helix("render " + quote(scene) + " -o " + quote(dir / "off.exr") + size + " --no-denoise");
+  ASSERT_EQ(off.exit_code, 0) << off.out;
+  EXPECT_FALSE(helix::image::read_image(dir / "off.exr").has_channel("noisy.R"));
+}
+
 }  // namespace
