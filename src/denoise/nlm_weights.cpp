@@ -14,15 +14,16 @@ HELIX_DENOISE_HOT void nlm_weights(const Planes& guide, const Planes& variance, 
   const int w = region.width(), h = region.height();
   const std::size_t area = region.area();
   weights.resize(bandwidths.size());
-  for (std::vector<float>& w_k : weights) w_k.assign(area * static_cast<std::size_t>(window_size(params)), 0.0f);
+  for (std::vector<float>& w_k : weights) w_k.resize(area * static_cast<std::size_t>(window_size(params)));
   if (area == 0) return;
   std::vector<float> scale;  // 1 / k^2 over the channels and the patch
 
 
   // Local copies with clamped coordinates, so that the inner loops need no bounds tests.
   const Region local = region.grown(r + f);
-  const Planes g = extract(guide, local);
-  const Planes v = extract(variance, local);
+  thread_local Planes g, v;
+  extract_into(guide, local, g);
+  extract_into(variance, local, v);
   const int lw = local.width();
 
   // The patch-distance image covers region grown by f (the patch), then a box filter of
@@ -42,7 +43,11 @@ HELIX_DENOISE_HOT void nlm_weights(const Planes& guide, const Planes& variance, 
     for (int dx = -r; dx <= r; ++dx, ++d) {
       // Pixels of the region whose q = p + d lies in the image, per row: [xa, xb).
       const int xa = std::max(0, -dx - region.x0), xb = std::min(w, guide.width - dx - region.x0);
-      if (xa >= xb) continue;
+      if (xa >= xb) {  // every q outside the image
+        for (std::vector<float>& w_k : weights)
+          for (int y = 0; y < h; ++y) std::fill_n(w_k.data() + weight_index(region, params, 0, y, d), w, 0.0f);
+        continue;
+      }
 
       std::fill(dist.begin(), dist.end(), 0.0f);
       for (int c = 0; c < channels; ++c) {
@@ -75,7 +80,10 @@ HELIX_DENOISE_HOT void nlm_weights(const Planes& guide, const Planes& variance, 
       }
       for (int y = 0; y < h; ++y) {
         const int qy = region.y0 + y + dy;
-        if (qy < 0 || qy >= guide.height) continue;
+        if (qy < 0 || qy >= guide.height) {
+          for (std::vector<float>& w_k : weights) std::fill_n(w_k.data() + weight_index(region, params, 0, y, d), w, 0.0f);
+          continue;
+        }
         float* __restrict sum = patch.data();
         const float* __restrict first = rows.data() + static_cast<std::size_t>(y) * w;
         for (int x = 0; x < w; ++x) sum[x] = first[x];

@@ -43,9 +43,13 @@ struct Planes {
 };
 
 /// A copy of `region` of every channel of `source`, coordinates clamped to the image
-/// (edge pixels repeat), planar with the region's width as stride.
-inline Planes extract(const Planes& source, const Region& region) {
-  Planes local(region.width(), region.height(), source.channels);
+/// (edge pixels repeat), planar with the region's width as stride, into `local` (whose
+/// storage is reused).
+inline void extract_into(const Planes& source, const Region& region, Planes& local) {
+  local.width = region.width();
+  local.height = region.height();
+  local.channels = source.channels;
+  local.data.resize(local.plane_size() * static_cast<std::size_t>(source.channels));
   for (int c = 0; c < source.channels; ++c) {
     const float* src = source.plane(c);
     float* dst = local.plane(c);
@@ -57,6 +61,11 @@ inline Planes extract(const Planes& source, const Region& region) {
       }
     }
   }
+}
+
+inline Planes extract(const Planes& source, const Region& region) {
+  Planes local;
+  extract_into(source, region, local);
   return local;
 }
 

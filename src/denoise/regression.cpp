@@ -128,8 +128,12 @@ HELIX_DENOISE_HOT void load_window(const TileFit& t, const std::vector<float>& w
                                    int ex, int ey, int n, Window& win) {
   const int r = params.window_radius, nd = window_size(params);
   win.padded = (nd + kLanes - 1) / kLanes * kLanes;
-  win.w.assign(static_cast<std::size_t>(win.padded), 0.0f);
-  win.cols.assign(static_cast<std::size_t>(win.padded) * (n + 3), 0.0f);
+  win.w.resize(static_cast<std::size_t>(win.padded));
+  win.cols.resize(static_cast<std::size_t>(win.padded) * (n + 3));
+  for (int d = nd; d < win.padded; ++d) {  // the padding: zero weight and values
+    win.w[static_cast<std::size_t>(d)] = 0.0f;
+    for (int j = 0; j < n + 3; ++j) win.cols[static_cast<std::size_t>(j) * win.padded + d] = 0.0f;
+  }
   win.wcols.resize(static_cast<std::size_t>(win.padded) * n);
   const int lw = t.local.width();
   const int lx = ex + (t.fitted.x0 - t.local.x0), ly = ey + (t.fitted.y0 - t.local.y0);
@@ -240,14 +244,14 @@ std::vector<Planes> regress(const Planes& target, const Planes& features, const 
   const int r = params.window.window_radius;
   std::vector<Planes> out(params.bandwidths.size(), Planes(width, height, 3));
   for_each_tile(width, height, [&](const Region& tile) {
-    TileFit t;
+    thread_local TileFit t;
     t.tile = tile;
     t.fitted = params.collaborative ? tile.grown(r).clipped(width, height) : tile;
     t.local = t.fitted.grown(r);
     thread_local std::vector<std::vector<float>> weights;
     nlm_weights(guide, guide_variance, ids, t.fitted, params.window, params.bandwidths, weights);
-    t.features = extract(features, t.local);
-    t.target = extract(target, t.local);
+    extract_into(features, t.local, t.features);
+    extract_into(target, t.local, t.target);
     for (std::size_t k = 0; k < params.bandwidths.size(); ++k) regress_tile(t, weights[k], n, params, out[k]);
   });
   return out;
