@@ -9,10 +9,26 @@ namespace helix::render {
 
 FilterSampler::FilterSampler(RenderSettings::Filter filter, float radius)
     : filter_(filter), radius_(std::clamp(std::isfinite(radius) ? radius : 1.5f, 0.05f, 16.0f)) {
-  constexpr int kBins = 256;
-  std::vector<float> f(kBins);
-  for (int i = 0; i < kBins; ++i) f[std::size_t(i)] = profile(radius_ * (2 * (float(i) + 0.5f) / kBins - 1));
-  table_ = Distribution1D(std::move(f));
+  // Piecewise-constant profile over kBins, its CDF, and a guide table (the cutpoint
+  // method of Chen & Asau 1974): guide[j] = the bin holding u = j / kGuide, so that a
+  // sample starts its search there and walks at most a bin or two.
+  constexpr int kBins = 256, kGuide = 256;
+  cdf_.assign(kBins + 1, 0.0f);
+  double sum = 0;
+  std::vector<double> cdf(kBins + 1, 0.0);
+  for (int i = 0; i < kBins; ++i) {
+    sum += std::max(0.0f, profile(radius_ * (2 * (float(i) + 0.5f) / kBins - 1)));
+    cdf[std::size_t(i) + 1] = sum;
+  }
+  for (int i = 0; i <= kBins; ++i) cdf_[std::size_t(i)] = float(sum > 0 ? cdf[std::size_t(i)] / sum : double(i) / kBins);
+  cdf_[kBins] = 1;
+  guide_.resize(kGuide + 1);
+  std::size_t bin = 0;
+  for (int j = 0; j <= kGuide; ++j) {
+    const float u = float(j) / kGuide;
+    while (bin + 1 < std::size_t(kBins) && cdf_[bin + 1] <= u) ++bin;
+    guide_[std::size_t(j)] = std::uint16_t(bin);
+  }
 }
 
 float FilterSampler::profile(float x) const {
@@ -38,10 +54,15 @@ float FilterSampler::profile(float x) const {
 }
 
 Sample2 FilterSampler::sample(Sample2 u) const {
-  float pdf;
-  const float x = table_.sample(u.x, &pdf, nullptr);
-  const float y = table_.sample(u.y, &pdf, nullptr);
-  return {(2 * x - 1) * radius_, (2 * y - 1) * radius_};
+  const std::size_t bins = cdf_.size() - 1;
+  const auto invert = [&](float v) {
+    std::size_t i = guide_[std::min(guide_.size() - 1, std::size_t(v * float(guide_.size() - 1)))];
+    while (i + 1 < bins && cdf_[i + 1] <= v) ++i;
+    const float width = cdf_[i + 1] - cdf_[i];
+    const float t = width > 0 ? std::clamp((v - cdf_[i]) / width, 0.0f, 1.0f) : 0.5f;
+    return std::min((float(i) + t) / float(bins), std::nextafter(1.0f, 0.0f));
+  };
+  return {(2 * invert(u.x) - 1) * radius_, (2 * invert(u.y) - 1) * radius_};
 }
 
 void PixelState::add(const RadianceSample& s, std::uint32_t index) {

@@ -15,7 +15,8 @@
 
 namespace helix::render {
 
-/// Separable filter sampled per axis from a tabulated 1D profile.
+/// Separable filter sampled per axis from a tabulated 1D profile, its CDF searched from
+/// a guide table (constant time instead of a binary search per sample).
 class FilterSampler {
  public:
   FilterSampler(RenderSettings::Filter filter, float radius);
@@ -28,7 +29,8 @@ class FilterSampler {
  private:
   RenderSettings::Filter filter_;
   float radius_;
-  Distribution1D table_;
+  std::vector<float> cdf_;            // over the bins of [-radius, radius]
+  std::vector<std::uint16_t> guide_;  // first bin of the search for u = j / (size - 1)
 };
 
 /// What one camera sample brings back to its pixel: radiance and first-hit features.

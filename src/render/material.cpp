@@ -79,9 +79,30 @@ class FresnelAverageTable {
 
 }  // namespace
 
+// A spectral table resampled at 1 nm over the simulated range, for an O(1) lookup per
+// wavelength at every hit (the measured tables have irregular spacing).
+class UniformSpectralTable {
+ public:
+  UniformSpectralTable() = default;
+  explicit UniformSpectralTable(const SpectralTable& t) {
+    for (int i = 0; i < kCount; ++i) values_[static_cast<std::size_t>(i)] = interpolate(t, kLambdaMin + float(i));
+  }
+  float at(float lambda_nm) const {
+    const float x = std::clamp(lambda_nm - kLambdaMin, 0.0f, float(kCount - 1));
+    const int j = std::min(static_cast<int>(x), kCount - 2);
+    const float s = x - static_cast<float>(j);
+    return (1 - s) * values_[static_cast<std::size_t>(j)] + s * values_[static_cast<std::size_t>(j + 1)];
+  }
+
+ private:
+  static constexpr int kCount = int(kLambdaMax - kLambdaMin) + 1;
+  std::array<float, kCount> values_{};
+};
+
 struct Material::Tables {
   RgbReflectanceSpectrum albedo;  // diffuse / plastic base albedo, dielectric tint
   // Conductor.
+  UniformSpectralTable eta, k;
   std::unique_ptr<MicrofacetAlbedoTable> conductor_albedo;  // F = 1
   FresnelAverageTable f_avg;
   // Plastic.
@@ -99,7 +120,10 @@ void Material::Tables::build_conductor(const MaterialDesc& desc, const Options& 
   const TrowbridgeReitz d(desc.alpha_along, desc.alpha_across);
   if (options.energy_compensation && !d.effectively_smooth())
     conductor_albedo = std::make_unique<MicrofacetAlbedoTable>(d, 0.0f);
-  if (!desc.perfect_mirror_fresnel) f_avg = FresnelAverageTable(desc.eta, desc.k);
+  if (desc.perfect_mirror_fresnel) return;
+  f_avg = FresnelAverageTable(desc.eta, desc.k);
+  eta = UniformSpectralTable(desc.eta);
+  k = UniformSpectralTable(desc.k);
 }
 
 void Material::Tables::build_plastic(const MaterialDesc& desc) {
@@ -162,8 +186,8 @@ Bsdf Material::conductor_bsdf(const SampledWavelengths& lambda) const {
   SampledSpectrum eta(1.0f), k(0.0f), f_avg(1.0f);
   if (!desc_.perfect_mirror_fresnel)
     for (int i = 0; i < kSpectrumSamples; ++i) {
-      eta[i] = eta_at(lambda[i]);
-      k[i] = k_at(lambda[i]);
+      eta[i] = tables_->eta.at(lambda[i]);
+      k[i] = tables_->k.at(lambda[i]);
       f_avg[i] = tables_->f_avg.at(lambda[i]);
     }
   return ConductorBsdf(TrowbridgeReitz(desc_.alpha_along, desc_.alpha_across), eta, k, f_avg,

@@ -57,23 +57,32 @@ class SobolSampler {
         sample_index_(sample_index) {}
 
   float get_1d() {
-    const std::uint32_t dim = dimension_++;
-    const std::uint32_t index = nested_uniform_scramble(sample_index_, hash(dim, 0));
-    return fixed_to_float(nested_uniform_scramble(sobol_dimension0(index), hash(dim, 1)));
+    const Seeds s = seeds(dimension_++);
+    const std::uint32_t index = nested_uniform_scramble(sample_index_, s.index);
+    return fixed_to_float(nested_uniform_scramble(sobol_dimension0(index), s.x));
   }
 
   Sample2 get_2d() {
-    const std::uint32_t dim = dimension_++;
-    const std::uint32_t index = nested_uniform_scramble(sample_index_, hash(dim, 0));
-    return {fixed_to_float(nested_uniform_scramble(sobol_dimension0(index), hash(dim, 1))),
-            fixed_to_float(nested_uniform_scramble(sobol_dimension1(index), hash(dim, 2)))};
+    const Seeds s = seeds(dimension_++);
+    const std::uint32_t index = nested_uniform_scramble(sample_index_, s.index);
+    return {fixed_to_float(nested_uniform_scramble(sobol_dimension0(index), s.x)),
+            fixed_to_float(nested_uniform_scramble(sobol_dimension1(index), s.y))};
   }
 
   std::uint32_t dimension() const { return dimension_; }
 
  private:
-  std::uint32_t hash(std::uint32_t dimension, std::uint32_t salt) const {
-    return static_cast<std::uint32_t>(mix_bits(pixel_seed_ ^ (std::uint64_t(dimension) << 8 | salt)));
+  // The three scrambling seeds of a dimension pair from one 64-bit hash: its two
+  // halves, and a third 32-bit mix of them.
+  struct Seeds {
+    std::uint32_t index, x, y;
+  };
+  Seeds seeds(std::uint32_t dimension) const {
+    const std::uint64_t h = mix_bits(pixel_seed_ ^ (std::uint64_t(dimension) << 8));
+    const auto lo = static_cast<std::uint32_t>(h), hi = static_cast<std::uint32_t>(h >> 32);
+    std::uint32_t third = (lo ^ (hi >> 15)) * 0x2c1b3c6du;
+    third ^= third >> 12;
+    return {lo, hi, third * 0x297a2d39u};
   }
 
   std::uint64_t pixel_seed_;
