@@ -69,8 +69,7 @@ RenderSetup build_setup(const SceneDescription& desc, bool flatten) {
   for (const AreaLightDesc& l : desc.area_lights) s.lights.add(make_area_light(l));
   for (const AreaLightDesc& l : studio.softboxes) s.lights.add(make_area_light(l));
   for (const DistantLightDesc& l : desc.distant_lights) s.lights.add(std::make_unique<DistantLight>(l));
-  s.uplift = std::make_unique<LinearRgbUplift>();
-  if (desc.environment) s.lights.add(std::make_unique<EnvironmentLight>(*desc.environment, s.uplift.get()));
+  if (desc.environment) s.lights.add(std::make_unique<EnvironmentLight>(*desc.environment));
   const Vec3f centre = bounds.empty() ? Vec3f(0, 0, 0) : Vec3f(bounds.center());
   s.light_sampler = std::make_unique<LightSampler>(s.lights, centre);
   if (desc.materials.empty()) s.materials.emplace_back(MaterialDesc{});

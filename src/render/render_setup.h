@@ -18,7 +18,6 @@ namespace helix::render {
 struct RenderSetup {
   std::unique_ptr<EmbreeScene> scene;
   std::unique_ptr<Camera> camera;
-  std::unique_ptr<LinearRgbUplift> uplift;
   LightSet lights;
   std::unique_ptr<LightSampler> light_sampler;
   std::vector<Material> materials;

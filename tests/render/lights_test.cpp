@@ -32,8 +32,7 @@ TEST(RenderLights, EnvironmentMapSamplingMatchesPdf) {
     }
   EnvironmentDesc desc;
   desc.rotation_deg = 30;
-  const LinearRgbUplift uplift;
-  const EnvironmentLight env(texels, w, h, desc, &uplift);
+  const EnvironmentLight env(texels, w, h, desc);
   const SampledWavelengths lambda = SampledWavelengths::sample_visible(0.3f);
   const LightSampleContext ctx = at({0, 0, 0});
   direction_chi_square([&](Sample2 u) -> std::optional<Vec3f> {
@@ -48,7 +47,7 @@ TEST(RenderLights, EnvironmentMapSamplingMatchesPdf) {
 TEST(RenderLights, EnvironmentUvMappingRoundTrips) {
   EnvironmentDesc desc;
   desc.rotation_deg = 75;
-  const EnvironmentLight env(std::vector<Rgb>(8, Rgb{1, 1, 1}), 4, 2, desc, nullptr);
+  const EnvironmentLight env(std::vector<Rgb>(8, Rgb{1, 1, 1}), 4, 2, desc);
   for (float u : {0.1f, 0.4f, 0.9f})
     for (float v : {0.2f, 0.5f, 0.8f}) {
       float u2, v2;
@@ -60,7 +59,7 @@ TEST(RenderLights, EnvironmentUvMappingRoundTrips) {
 
 TEST(RenderLights, UniformEnvironmentSamplingMatchesPdf) {
   EnvironmentDesc desc;
-  const EnvironmentLight env(desc, nullptr);
+  const EnvironmentLight env(desc);
   const SampledWavelengths lambda = SampledWavelengths::sample_visible(0.5f);
   const LightSampleContext anywhere = at({0, 0, 0});
   direction_chi_square([&](Sample2 u) -> std::optional<Vec3f> { return env.sample(anywhere, u, lambda)->wi; },
@@ -240,7 +239,7 @@ TEST(RenderLightSampler, ChoosesLightsInProportionToImportance) {
   lights.add(std::make_unique<RectLight>(back, Rgb{5, 5, 5}));
   EnvironmentDesc sky;
   sky.color = {0.05f, 0.05f, 0.05f};
-  lights.add(std::make_unique<EnvironmentLight>(sky, nullptr));
+  lights.add(std::make_unique<EnvironmentLight>(sky));
   const LightSampler sampler(lights, {0, 0, 0});
   const LightDistribution d = sampler.distribution(at({0, 0, 0}, {0, 0, 1}));
   // The light below the surface is never chosen; the others in proportion to importance.
