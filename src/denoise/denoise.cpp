@@ -43,8 +43,8 @@ Planes run_pipeline(DenoiseInputs& in, const DenoiseOptions& options, DenoiseSta
   params.collaborative = options.collaborative;
   params.stride = options.fit_stride;
   // Cross-filtering: each half is regressed with weights computed on the other.
-  std::vector<Planes> a = regress(in.half[0], features, in.half[1], in.half_variance, in.ids, params);
-  std::vector<Planes> b = regress(in.half[1], features, in.half[0], in.half_variance, in.ids, params);
+  std::vector<Filtered> a = regress(in.half[0], features, in.half[1], in.half_variance, in.ids, params);
+  std::vector<Filtered> b = regress(in.half[1], features, in.half[0], in.half_variance, in.ids, params);
   std::vector<Candidate> candidates;
   for (std::size_t k = 0; k < a.size(); ++k) candidates.push_back({std::move(a[k]), std::move(b[k])});
   return select_candidates(candidates, in.half, in.half_variance, in.ids);

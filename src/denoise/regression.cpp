@@ -16,15 +16,28 @@ constexpr int kLanes = 8;                       // partial sums of the dot produ
 /// like it) is predicted by its own window instead.
 constexpr float kMinCoverage = 0.5f;
 
+/// One window's solved fit: the coefficients, and what the leverage of a pixel needs
+/// (the scaled Cholesky factor, the Jacobi scales).
+struct Fit {
+  float beta[kMaxUnknowns][3];
+  double l[kMaxUnknowns][kMaxUnknowns];
+  double s[kMaxUnknowns];
+  double total = 0;  // the sum of the window's weights
+  bool ok = false;   // false: beta is the weighted mean
+};
+
 /// Weighted least squares for one window: solves (A + ridge) beta = b for the 3 colour
 /// channels, with A (n x n, row-major, symmetric) and b (n x 3) its normal equations.
 /// Jacobi scaling makes the ridge relative; features that do not vary over the window
 /// are left out; if the system is singular anyway, beta is the weighted mean.
 template <int N>
 void solve_fit(const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[kMaxUnknowns][3], double ridge,
-               float (&beta)[kMaxUnknowns][3]) {
-  double s[N], m[N][N];
+               Fit& fit) {
+  double (&s)[kMaxUnknowns] = fit.s;
+  double (&m)[kMaxUnknowns][kMaxUnknowns] = fit.l;
+  auto& beta = fit.beta;
   const double total = a[0][0];  // sum of weights, > 0
+  fit.total = total;
   for (int i = 0; i < N; ++i) s[i] = (i == 0 || a[i][i] > 1e-12 * total) ? 1.0 / std::sqrt(a[i][i]) : 0.0;
   for (int i = 0; i < N; ++i)
     for (int j = 0; j < N; ++j) m[i][j] = a[i][j] * s[i] * s[j];
@@ -37,6 +50,7 @@ void solve_fit(const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[
     }
   }
   bool ok = true;
+  fit.ok = false;
   for (int j = 0; j < N; ++j) {  // Cholesky m = L L^T, L in the lower triangle
     double d = m[j][j];
     for (int k = 0; k < j; ++k) d -= m[j][k] * m[j][k];
@@ -52,6 +66,7 @@ void solve_fit(const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[
       m[i][j] = t * inv;
     }
   }
+  fit.ok = ok;
   for (int c = 0; c < 3; ++c) {
     bool finite = ok;
     if (ok) {
@@ -75,12 +90,13 @@ void solve_fit(const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[
     if (!finite) {
       for (int i = 0; i < N; ++i) beta[i][c] = 0.0f;
       beta[0][c] = static_cast<float>(b[0][c] / total);
+      fit.ok = false;
     }
   }
 }
 
 void solve(int n, const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[kMaxUnknowns][3], double ridge,
-           float (&beta)[kMaxUnknowns][3]) {
+           Fit& beta) {
   switch (n) {
     case 1: return solve_fit<1>(a, b, ridge, beta);
     case 2: return solve_fit<2>(a, b, ridge, beta);
@@ -161,7 +177,7 @@ HELIX_DENOISE_HOT void load_window(const TileFit& t, const std::vector<float>& w
 }
 
 /// The normal equations of a loaded window, solved.
-HELIX_DENOISE_HOT void fit_window(const Window& win, int n, double ridge, float (&beta)[kMaxUnknowns][3]) {
+HELIX_DENOISE_HOT void fit_window(const Window& win, int n, double ridge, Fit& beta) {
   double a[kMaxUnknowns][kMaxUnknowns] = {}, b[kMaxUnknowns][3] = {};
   for (int i = 0; i < n; ++i) {
     for (int j = i; j < n; ++j) a[i][j] = a[j][i] = dot(win.wcol(i), win.col(j), win.padded);
@@ -170,10 +186,24 @@ HELIX_DENOISE_HOT void fit_window(const Window& win, int n, double ridge, float 
   solve(n, a, b, ridge, beta);
 }
 
+/// d pred(q) / d y(q) / w(p, q): the leverage of pixel q = p + d in window p's fit,
+/// x^T (A + ridge)^-1 x with x = (1, f(q) - f(p)), from the scaled Cholesky factor.
+float leverage(const Fit& fit, const Window& win, int n, int d) {
+  if (!fit.ok) return static_cast<float>(1.0 / fit.total);  // the weighted mean
+  double z[kMaxUnknowns], sum = 0.0;
+  for (int i = 0; i < n; ++i) {
+    double t = fit.s[i] * static_cast<double>(win.col(i)[d]);
+    for (int k = 0; k < i; ++k) t -= fit.l[i][k] * z[k];
+    z[i] = t / fit.l[i][i];
+    sum += z[i] * z[i];
+  }
+  return static_cast<float>(sum);
+}
+
 /// Collaborative reconstruction: the fit of window p predicts every q of the window,
 /// and adds w(p, q) * prediction to q's sums if q is in the tile.
-void scatter_predictions(const TileFit& t, const Window& win, int n, const float (&beta)[kMaxUnknowns][3],
-                         const NlmParams& params, int px, int py, std::vector<float>& sum, std::vector<float>& total) {
+void scatter_predictions(const TileFit& t, const Window& win, int n, const Fit& fit, const NlmParams& params, int px,
+                         int py, std::vector<float>& sum, std::vector<float>& total, std::vector<float>& hat) {
   const int r = params.window_radius, tw = t.tile.width();
   int d = 0;
   for (int dy = -r; dy <= r; ++dy) {
@@ -184,33 +214,37 @@ void scatter_predictions(const TileFit& t, const Window& win, int n, const float
       if (w == 0.0f || qx < t.tile.x0 || qx >= t.tile.x1 || qy < t.tile.y0 || qy >= t.tile.y1) continue;
       const std::size_t q = static_cast<std::size_t>(qy - t.tile.y0) * tw + (qx - t.tile.x0);
       for (int c = 0; c < 3; ++c) {
-        float pred = beta[0][c];
-        for (int i = 1; i < n; ++i) pred += beta[i][c] * win.col(i)[d];
+        float pred = fit.beta[0][c];
+        for (int i = 1; i < n; ++i) pred += fit.beta[i][c] * win.col(i)[d];
         sum[static_cast<std::size_t>(c) * t.tile.area() + q] += w * pred;
       }
       total[q] += w;
+      hat[q] += w * w * leverage(fit, win, n, d);
     }
   }
 }
 
 void regress_tile(const TileFit& t, const std::vector<float>& weights, int n, const RegressionParams& params,
-                  Planes& out) {
+                  Filtered& out) {
   thread_local Window win;
-  thread_local std::vector<float> sum, total;
+  thread_local std::vector<float> sum, total, hat;
   const std::size_t area = t.tile.area();
-  float beta[kMaxUnknowns][3];
+  Fit beta;
+  const int centre = window_size(params.window) / 2;  // d = 0
   const int stride = params.collaborative ? std::max(1, params.stride) : 1;
   if (!params.collaborative) {
     for (int y = t.tile.y0; y < t.tile.y1; ++y)
       for (int x = t.tile.x0; x < t.tile.x1; ++x) {
         load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
         fit_window(win, n, params.ridge, beta);
-        for (int c = 0; c < 3; ++c) out.at(c, x, y) = beta[0][c];
+        for (int c = 0; c < 3; ++c) out.colour.at(c, x, y) = beta.beta[0][c];
+        out.leverage.at(0, x, y) = leverage(beta, win, n, centre);
       }
     return;
   }
   sum.assign(area * 3, 0.0f);
   total.assign(area, 0.0f);
+  hat.assign(area, 0.0f);
   // Windows are fitted at every stride-th pixel of the image in x and y (fixed
   // positions, so that neighbouring tiles fit the same windows).
   const int y0 = (t.fitted.y0 + stride - 1) / stride * stride, x0 = (t.fitted.x0 + stride - 1) / stride * stride;
@@ -218,31 +252,33 @@ void regress_tile(const TileFit& t, const std::vector<float>& weights, int n, co
     for (int x = x0; x < t.fitted.x1; x += stride) {
       load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
       fit_window(win, n, params.ridge, beta);
-      scatter_predictions(t, win, n, beta, params.window, x, y, sum, total);
+      scatter_predictions(t, win, n, beta, params.window, x, y, sum, total, hat);
     }
   for (int y = t.tile.y0; y < t.tile.y1; ++y)
     for (int x = t.tile.x0; x < t.tile.x1; ++x) {
       const std::size_t q = static_cast<std::size_t>(y - t.tile.y0) * t.tile.width() + (x - t.tile.x0);
       if (total[q] >= kMinCoverage) {
-        for (int c = 0; c < 3; ++c) out.at(c, x, y) = sum[static_cast<std::size_t>(c) * area + q] / total[q];
+        for (int c = 0; c < 3; ++c) out.colour.at(c, x, y) = sum[static_cast<std::size_t>(c) * area + q] / total[q];
+        out.leverage.at(0, x, y) = hat[q] / total[q];
       } else {
         // No fitted window that looks like this pixel covers it (a thin wire between
         // the fitted rows and columns, a pixel unlike its neighbours): its own fit.
         load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
         fit_window(win, n, params.ridge, beta);
-        for (int c = 0; c < 3; ++c) out.at(c, x, y) = beta[0][c];
+        for (int c = 0; c < 3; ++c) out.colour.at(c, x, y) = beta.beta[0][c];
+        out.leverage.at(0, x, y) = leverage(beta, win, n, centre);
       }
     }
 }
 
 }  // namespace
 
-std::vector<Planes> regress(const Planes& target, const Planes& features, const Planes& guide,
-                            const Planes& guide_variance, const IdKeys& ids, const RegressionParams& params) {
+std::vector<Filtered> regress(const Planes& target, const Planes& features, const Planes& guide,
+                              const Planes& guide_variance, const IdKeys& ids, const RegressionParams& params) {
   if (features.channels > kMaxFeatures) throw std::invalid_argument("regress: too many features");
   const int width = target.width, height = target.height, n = features.channels + 1;
   const int r = params.window.window_radius;
-  std::vector<Planes> out(params.bandwidths.size(), Planes(width, height, 3));
+  std::vector<Filtered> out(params.bandwidths.size(), Filtered{Planes(width, height, 3), Planes(width, height, 1)});
   for_each_tile(width, height, [&](const Region& tile) {
     thread_local TileFit t;
     t.tile = tile;

@@ -20,7 +20,7 @@ namespace helix::denoise {
 
 struct RegressionParams {
   NlmParams window;
-  std::vector<float> bandwidths = {0.5f, 1.0f};  // one result per NL-means bandwidth k
+  std::vector<float> bandwidths = {0.5f, 0.7f};  // one result per NL-means bandwidth k
   float ridge = 1e-3f;
   bool collaborative = true;
   /// Collaborative only: windows are fitted at every stride-th pixel in x and y, and a
@@ -28,9 +28,17 @@ struct RegressionParams {
   int stride = 2;
 };
 
+/// A filtered half: its colour and, per pixel, the leverage d out(p) / d target(p) (the
+/// hat matrix's diagonal), which selection.cpp needs for its error estimate. Given the
+/// weights and features, the filter is linear in the target.
+struct Filtered {
+  Planes colour;    // 3 channels
+  Planes leverage;  // 1 channel (the same for the 3 colour channels)
+};
+
 /// The regression of `target` (3 channels) on `features` (at most 8), with weights from
-/// `guide` (3 channels) and `guide_variance`: one 3-channel result per bandwidth.
-std::vector<Planes> regress(const Planes& target, const Planes& features, const Planes& guide,
-                            const Planes& guide_variance, const IdKeys& ids, const RegressionParams& params);
+/// `guide` (3 channels) and `guide_variance`: one result per bandwidth.
+std::vector<Filtered> regress(const Planes& target, const Planes& features, const Planes& guide,
+                              const Planes& guide_variance, const IdKeys& ids, const RegressionParams& params);
 
 }  // namespace helix::denoise

@@ -10,14 +10,19 @@ namespace {
 constexpr int kErrorRadius = 3;
 
 /// The per-pixel error estimate of one candidate, summed over the colour channels.
-Planes error_estimate(const Candidate& candidate, const Planes (&half)[2], const Planes& half_variance) {
+Planes error_estimate(const Candidate& candidate, const Candidate& first, const Planes (&half)[2],
+                      const Planes& half_variance) {
   Planes error(half[0].width, half[0].height, 1);
   for (std::size_t p = 0; p < error.plane_size(); ++p) {
     float e = 0.0f;
     for (int c = 0; c < 3; ++c) {
-      const float da = candidate.a.plane(c)[p] - half[1].plane(c)[p];
-      const float db = candidate.b.plane(c)[p] - half[0].plane(c)[p];
-      e += da * da + db * db - 2.0f * half_variance.plane(c)[p];
+      const float v = half_variance.plane(c)[p];
+      const float da = candidate.a.colour.plane(c)[p] - half[0].plane(c)[p];
+      const float db = candidate.b.colour.plane(c)[p] - half[1].plane(c)[p];
+      // Relative to the colour (as relMSE is: dark regions count as much as highlights).
+      const float m = 0.5f * (first.a.colour.plane(c)[p] + first.b.colour.plane(c)[p]);
+      e += (da * da + db * db - 2.0f * v + 2.0f * v * (candidate.a.leverage.data[p] + candidate.b.leverage.data[p])) /
+           (m * m + 0.01f);
     }
     error.data[p] = e;
   }
@@ -31,7 +36,7 @@ Planes select_candidates(const std::vector<Candidate>& candidates, const Planes 
   const int width = half[0].width, height = half[0].height;
   std::vector<Planes> errors;
   if (candidates.size() > 1)
-    for (const Candidate& c : candidates) errors.push_back(error_estimate(c, half, half_variance));
+    for (const Candidate& c : candidates) errors.push_back(error_estimate(c, candidates[0], half, half_variance));
   Planes out(width, height, 3);
   for_each_tile(width, height, [&](const Region& tile) {
     for (int y = tile.y0; y < tile.y1; ++y) {
@@ -54,7 +59,7 @@ Planes select_candidates(const std::vector<Candidate>& candidates, const Planes 
           }
         }
         for (int c = 0; c < 3; ++c)
-          out.at(c, x, y) = 0.5f * (candidates[best].a.at(c, x, y) + candidates[best].b.at(c, x, y));
+          out.at(c, x, y) = 0.5f * (candidates[best].a.colour.at(c, x, y) + candidates[best].b.colour.at(c, x, y));
       }
     }
   });

@@ -1,22 +1,26 @@
 #pragma once
-// Selection between candidate filters (NFOR section 4.3). Each candidate filtered both
-// halves: a = half 0 filtered with weights from half 1, b the other way round. Since the
-// halves are independent, the squared difference of a filtered half from the *other*
-// unfiltered half, less that half's variance, estimates the filtered half's error:
+// Selection between candidate filters (NFOR section 4.3 chooses between bandwidths per
+// pixel from an error estimate). Each candidate filtered both halves: a = half 0 with
+// weights from half 1, b the other way round. Given the other half, each is linear in
+// the half it filters, a = H h0, so Stein's unbiased risk estimate (SURE; as in Li, Wu
+// and Chuang 2012) is exact for it:
 //
-//   MSE(a) ~ (a - h1)^2 - Var(h1),   MSE(b) ~ (b - h0)^2 - Var(h0).
+//   MSE(a)(p) ~ (a(p) - h0(p))^2 - Var(h0)(p) + 2 Var(h0)(p) H_pp
 //
-// That estimate is unbiased but noisy, so it is averaged over an id-guarded 7x7
-// neighbourhood before each pixel takes the candidate with the smallest error; the
-// output is the mean (a + b) / 2 of the chosen candidate's two filtered halves.
+// with the leverage H_pp from regression.cpp. (Comparing a with the other half h1
+// instead, as a first version here did, is biased: a's weights were computed from h1.
+// It picked the wide bandwidth far too often.) The estimate is noisy, so it is summed
+// over an id-guarded 7x7 neighbourhood before each pixel takes the candidate with the
+// smallest error; the output is the mean (a + b) / 2 of the chosen candidate's halves.
 #include <vector>
 
 #include "planes.h"
+#include "regression.h"
 
 namespace helix::denoise {
 
 struct Candidate {
-  Planes a, b;  // 3 channels each
+  Filtered a, b;
 };
 
 Planes select_candidates(const std::vector<Candidate>& candidates, const Planes (&half)[2],

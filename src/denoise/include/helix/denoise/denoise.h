@@ -42,7 +42,9 @@ struct DenoiseOptions {
   int window_radius = 5;         // regression window: (2r+1)^2 pixels
   int patch_radius = 3;          // NL-means patch: (2f+1)^2 pixels
   /// NL-means bandwidths k of the candidate filters; selection.cpp chooses per pixel.
-  std::vector<float> bandwidths = {0.5f, 1.0f};
+  /// (Measured on scenes/default.toml: 0.5 and 0.7 beat 0.5 and 1.0, whose wider filter
+  /// blurs wire detail, and either one alone.)
+  std::vector<float> bandwidths = {0.5f, 0.7f};
   /// Each prediction is averaged over every regression window that covers the pixel
   /// (the collaborative reconstruction NFOR takes from Moon et al. 2014).
   bool collaborative = true;
