@@ -32,12 +32,14 @@ Command add_bench_command(CLI::App& root) {
             struct Variant {
               const char* name;
               bool meshes;
-              bool flatten;
+              render::Instancing instancing;
             };
-            const Variant variants[] = {{"curves, instanced", false, false},
-                                        {"curves, flattened", false, true},
-                                        {"meshes, instanced", true, false},
-                                        {"meshes, flattened", true, true}};
+            using render::Instancing;
+            const Variant variants[] = {{"curves, automatic", false, Instancing::Automatic},
+                                        {"curves, instanced", false, Instancing::Instanced},
+                                        {"curves, flattened", false, Instancing::Flattened},
+                                        {"meshes, instanced", true, Instancing::Instanced},
+                                        {"meshes, flattened", true, Instancing::Flattened}};
             std::printf("%-20s %10s %12s %14s %14s %8s %12s\n", "geometry", "build s", "embree MiB", "trace Mray/s",
                         "path Mray/s", "ratio", "samples/s");
             for (const Variant& v : variants) {
@@ -52,7 +54,7 @@ Command add_bench_command(CLI::App& root) {
               assemble.curves_as_meshes = v.meshes;
               assemble_geometry(loaded.cable, loaded.scene, description, assemble);
               render::BenchmarkOptions bench;
-              bench.flatten_instances = v.flatten;
+              bench.instancing = v.instancing;
               const render::BenchmarkStats s = render::benchmark_render(description, bench);
               const double samples_per_s = s.render.time_s > 0 ? double(s.render.samples) / s.render.time_s : 0;
               std::printf("%-20s %10.3f %12.1f %14.2f %14.2f %8.3f %12.0f\n", v.name, s.build.build_time_s,

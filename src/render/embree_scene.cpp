@@ -249,7 +249,7 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> w
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceMemoryMonitorFunction(device_, &EmbreeScene::memory_monitor, this);
   top_ = rtcNewScene(device_);
-  if (options_.flatten_instances) rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_HIGH);
   try {
     build(scene);
   } catch (...) {
@@ -259,32 +259,59 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> w
   build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-void EmbreeScene::build(const SceneDescription& scene) {
-  if (options_.flatten_instances) {
-    for (std::uint32_t i = 0; i < scene.instances.size(); ++i)
-      build_prototype(scene.prototypes[scene.instances[i].prototype], &instance_to_world_[i], i, top_, top_geoms_);
-  } else {
-    prototype_geoms_.resize(scene.prototypes.size());
-    for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
-      RTCScene sub = rtcNewScene(device_);
-      // Static geometry traced millions of times: spend more on the build (SAH with
-      // spatial splits for the curves).
-      rtcSetSceneBuildQuality(sub, RTC_BUILD_QUALITY_HIGH);
-      build_prototype(scene.prototypes[p], nullptr, 0, sub, prototype_geoms_[p]);
-      rtcCommitScene(sub);
-      prototype_scenes_.push_back(sub);
+std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const {
+  std::vector<bool> flatten(scene.prototypes.size(), options_.instancing == Instancing::Flattened);
+  if (options_.instancing != Instancing::Automatic || options_.curves_as_meshes) return flatten;
+  std::vector<std::int64_t> uses(scene.prototypes.size(), 0);
+  for (const InstanceDesc& inst : scene.instances) ++uses[inst.prototype];
+  std::int64_t budget = kFlattenBudgetBytes;
+  for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
+    std::int64_t segments = 0;
+    bool meshes = false;
+    for (const ShapeDesc& shape : scene.prototypes[p].shapes) {
+      if (shape.curve) segments += std::int64_t(bspline_segment_count(shape.curve->control_points));
+      meshes |= shape.mesh.has_value();
     }
-    for (std::uint32_t i = 0; i < scene.instances.size(); ++i) {
-      RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
-      rtcSetGeometryInstancedScene(g, prototype_scenes_[scene.instances[i].prototype]);
-      const auto m = instance_to_world_[i].to_embree();
-      rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
-      rtcCommitGeometry(g);
-      rtcAttachGeometryByID(top_, g, i);
-      rtcReleaseGeometry(g);
-      top_geoms_.push_back({});  // placeholder so world geometry ids follow the instances
+    const std::int64_t bytes = segments * uses[p] * kBytesPerCurveSegment;
+    if (segments > 0 && !meshes && bytes <= budget) {
+      flatten[p] = true;
+      budget -= bytes;
     }
   }
+  return flatten;
+}
+
+void EmbreeScene::build(const SceneDescription& scene) {
+  const std::vector<bool> flatten = flatten_plan(scene);
+  prototype_geoms_.resize(scene.prototypes.size());
+  prototype_scenes_.assign(scene.prototypes.size(), nullptr);
+  for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
+    if (flatten[p]) continue;
+    RTCScene sub = rtcNewScene(device_);
+    // Static geometry traced millions of times: spend more on the build (SAH with
+    // spatial splits for the curves).
+    rtcSetSceneBuildQuality(sub, RTC_BUILD_QUALITY_HIGH);
+    build_prototype(scene.prototypes[p], nullptr, 0, sub, prototype_geoms_[p]);
+    rtcCommitScene(sub);
+    prototype_scenes_[p] = sub;
+  }
+  // Instances keep geometry ids 0..n-1 in the top scene (flattened ones as placeholders),
+  // so that world geometry ids follow them.
+  top_geoms_.resize(scene.instances.size());
+  for (std::uint32_t i = 0; i < scene.instances.size(); ++i) {
+    const std::uint32_t proto = scene.instances[i].prototype;
+    if (flatten[proto]) continue;
+    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(g, prototype_scenes_[proto]);
+    const auto m = instance_to_world_[i].to_embree();
+    rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m.data());
+    rtcCommitGeometry(g);
+    rtcAttachGeometryByID(top_, g, i);
+    rtcReleaseGeometry(g);
+  }
+  for (std::uint32_t i = 0; i < scene.instances.size(); ++i)
+    if (flatten[scene.instances[i].prototype])
+      build_prototype(scene.prototypes[scene.instances[i].prototype], &instance_to_world_[i], i, top_, top_geoms_);
   for (const WorldMesh& wm : world_meshes_) {
     GeomInfo info;
     info.kind = Kind::World;
@@ -298,7 +325,8 @@ void EmbreeScene::build(const SceneDescription& scene) {
 
 void EmbreeScene::release() {
   if (top_) rtcReleaseScene(top_);
-  for (RTCScene s : prototype_scenes_) rtcReleaseScene(s);
+  for (RTCScene s : prototype_scenes_)
+    if (s) rtcReleaseScene(s);
   if (device_) rtcReleaseDevice(device_);
   top_ = nullptr;
   prototype_scenes_.clear();

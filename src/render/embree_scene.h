@@ -16,6 +16,7 @@
 #include "camera.h"
 #include "helix/core/vector.h"
 #include "helix/render/description.h"
+#include "helix/render/render.h"
 #include "transform.h"
 
 namespace helix::render {
@@ -63,10 +64,18 @@ geometry::TriangleMesh tessellate_round_bspline(const geometry::RoundBSpline& cu
 
 class EmbreeScene {
  public:
+  /// Instancing::Automatic flattens the instances of prototypes made of round-wire
+  /// curves (measured on the bench rope: 1.26x the traversal speed of instancing for
+  /// 1.3x its tiny memory) while their flattened BVH stays within kFlattenBudgetBytes,
+  /// and keeps tessellated prototypes instanced (there instancing measured both faster
+  /// and smaller).
   struct Options {
-    bool flatten_instances = false;
+    Instancing instancing = Instancing::Automatic;
     bool curves_as_meshes = false;
   };
+  static constexpr std::int64_t kFlattenBudgetBytes = std::int64_t(512) << 20;
+  /// Embree's memory per flattened curve segment (BVH and vertices, measured ~130 B).
+  static constexpr std::int64_t kBytesPerCurveSegment = 160;
 
   EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> world_meshes, const Options& options);
   ~EmbreeScene();
@@ -101,6 +110,8 @@ class EmbreeScene {
   };
 
   void build(const SceneDescription& scene);
+  /// Per prototype: bake its instances into the top-level scene?
+  std::vector<bool> flatten_plan(const SceneDescription& scene) const;
   void release();
   RTCScene build_prototype(const PrototypeDesc& prototype, const RigidTransform* to_world, std::uint32_t instance,
                            RTCScene target, std::vector<GeomInfo>& infos);

@@ -50,14 +50,14 @@ PixelWindow pixel_window(const RenderSettings& settings) {
   return {w[0], w[1], w[2] - w[0], w[3] - w[1]};
 }
 
-RenderOutput render_impl(const SceneDescription& desc, const RenderCallbacks& callbacks, bool flatten,
+RenderOutput render_impl(const SceneDescription& desc, const RenderCallbacks& callbacks, Instancing instancing,
                          RayRecorder* recorder, BuildStats* build_stats) {
   validate(desc);
   const RenderSettings& settings = desc.settings;
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   RenderOutput output;
   arena.execute([&] {
-    const RenderSetup setup = build_setup(desc, flatten);
+    const RenderSetup setup = build_setup(desc, instancing);
     if (build_stats) *build_stats = {setup.scene->build_time_s(), setup.scene->peak_bytes(), setup.scene->primitive_count()};
     const IntegratorContext ctx = setup.context(desc);
     const PathIntegrator integrator(ctx);
@@ -80,7 +80,7 @@ RenderOutput render_impl(const SceneDescription& desc, const RenderCallbacks& ca
 }  // namespace
 
 RenderOutput render(const SceneDescription& scene, const RenderCallbacks& callbacks) {
-  return render_impl(scene, callbacks, false, nullptr, nullptr);
+  return render_impl(scene, callbacks, Instancing::Automatic, nullptr, nullptr);
 }
 
 namespace {
@@ -94,7 +94,7 @@ void with_benchmark_scene(const SceneDescription& scene, const BenchmarkOptions&
   tbb::task_arena arena(settings.threads > 0 ? settings.threads : tbb::task_arena::automatic);
   arena.execute([&] {
     const Camera camera(scene.camera, cable_world_bounds(scene), settings.width, settings.height);
-    use(*build_embree_scene(scene, camera, options.flatten_instances));
+    use(*build_embree_scene(scene, camera, options.instancing));
   });
 }
 
@@ -115,7 +115,7 @@ BenchmarkStats benchmark_render(const SceneDescription& scene, const BenchmarkOp
   BenchmarkStats stats;
   RayRecorder recorder;
   recorder.capacity = options.max_recorded_rays;
-  const RenderOutput out = render_impl(scene, {}, options.flatten_instances, &recorder, &stats.build);
+  const RenderOutput out = render_impl(scene, {}, options.instancing, &recorder, &stats.build);
   stats.render = out.stats;
   stats.path_tracer_rays_per_s = out.stats.time_s > 0 ? double(out.stats.rays) / out.stats.time_s : 0;
 

@@ -46,26 +46,28 @@ void validate(const SceneDescription& s) {
 
 namespace {
 
-std::unique_ptr<EmbreeScene> make_scene(const SceneDescription& desc, std::optional<WorldMesh> backdrop, bool flatten) {
+std::unique_ptr<EmbreeScene> make_scene(const SceneDescription& desc, std::optional<WorldMesh> backdrop,
+                                        Instancing instancing) {
   std::vector<WorldMesh> world;
   if (backdrop) world.push_back(std::move(*backdrop));
   return std::make_unique<EmbreeScene>(desc, std::move(world),
-                                       EmbreeScene::Options{flatten, desc.settings.curves_as_meshes});
+                                       EmbreeScene::Options{instancing, desc.settings.curves_as_meshes});
 }
 
 }  // namespace
 
-std::unique_ptr<EmbreeScene> build_embree_scene(const SceneDescription& desc, const Camera& camera, bool flatten) {
-  return make_scene(desc, build_studio(desc, cable_world_bounds(desc), camera.forward()).backdrop, flatten);
+std::unique_ptr<EmbreeScene> build_embree_scene(const SceneDescription& desc, const Camera& camera,
+                                                Instancing instancing) {
+  return make_scene(desc, build_studio(desc, cable_world_bounds(desc), camera.forward()).backdrop, instancing);
 }
 
-RenderSetup build_setup(const SceneDescription& desc, bool flatten) {
+RenderSetup build_setup(const SceneDescription& desc, Instancing instancing) {
   RenderSetup s;
   const RenderSettings& settings = desc.settings;
   const Bounds3d bounds = cable_world_bounds(desc);
   s.camera = std::make_unique<Camera>(desc.camera, bounds, settings.width, settings.height);
   StudioSetup studio = build_studio(desc, bounds, s.camera->forward());
-  s.scene = make_scene(desc, std::move(studio.backdrop), flatten);
+  s.scene = make_scene(desc, std::move(studio.backdrop), instancing);
   for (const AreaLightDesc& l : desc.area_lights) s.lights.add(make_area_light(l));
   for (const AreaLightDesc& l : studio.softboxes) s.lights.add(make_area_light(l));
   for (const DistantLightDesc& l : desc.distant_lights) s.lights.add(std::make_unique<DistantLight>(l));

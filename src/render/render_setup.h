@@ -31,10 +31,10 @@ struct RenderSetup {
 /// Throws InputError for settings the renderer cannot honour.
 void validate(const SceneDescription& desc);
 
-/// flatten: bake instances into one world-space BVH (else one BVH per prototype).
-RenderSetup build_setup(const SceneDescription& desc, bool flatten);
+RenderSetup build_setup(const SceneDescription& desc, Instancing instancing);
 
 /// The cable and the studio's backdrop as one Embree scene (benchmarks).
-std::unique_ptr<EmbreeScene> build_embree_scene(const SceneDescription& desc, const Camera& camera, bool flatten);
+std::unique_ptr<EmbreeScene> build_embree_scene(const SceneDescription& desc, const Camera& camera,
+                                                Instancing instancing);
 
 }  // namespace helix::render

@@ -93,7 +93,7 @@ void BM_Build(benchmark::State& state) {
   const bool flatten = state.range(0) != 0, meshes = state.range(1) != 0;
   const SceneDescription scene = rope_scene(meshes, 64, 1);
   BuildStats stats;
-  for (auto _ : state) stats = benchmark_build(scene, {flatten, 0});
+  for (auto _ : state) stats = benchmark_build(scene, {flatten ? Instancing::Flattened : Instancing::Instanced, 0});
   state.counters["build_ms"] = stats.build_time_s * 1e3;
   state.counters["embree_MB"] = double(stats.embree_bytes) / (1 << 20);
   state.counters["primitives"] = double(stats.primitives);
@@ -105,7 +105,7 @@ void BM_Render(benchmark::State& state) {
   const bool flatten = state.range(0) != 0, meshes = state.range(1) != 0;
   const SceneDescription scene = rope_scene(meshes, 160, 8);
   BenchmarkStats stats;
-  for (auto _ : state) stats = benchmark_render(scene, {flatten, std::size_t(1) << 21});
+  for (auto _ : state) stats = benchmark_render(scene, {flatten ? Instancing::Flattened : Instancing::Instanced, std::size_t(1) << 21});
   state.counters["pt_Mrays_s"] = stats.path_tracer_rays_per_s / 1e6;
   state.counters["trav_Mrays_s"] = stats.traversal_rays_per_s / 1e6;
   state.counters["pt_over_trav"] = stats.traversal_rays_per_s > 0 ? stats.path_tracer_rays_per_s / stats.traversal_rays_per_s : 0;

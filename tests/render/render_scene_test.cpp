@@ -113,24 +113,30 @@ TEST(RenderScene, OffsetScalesWithMagnitude) {
   EXPECT_GT(far.z - 1e4f, near.z - 0.001f);
 }
 
-TEST(RenderScene, InstancedAndFlattenedAgree) {
+TEST(RenderScene, InstancedFlattenedAndAutomaticAgree) {
   SceneDescription s = test::small_scene();
-  EmbreeScene inst(s, {}, {false, false});
-  EmbreeScene flat(s, {}, {true, false});
+  EmbreeScene inst(s, {}, {Instancing::Instanced, false});
+  EmbreeScene flat(s, {}, {Instancing::Flattened, false});
+  EmbreeScene automatic(s, {}, {Instancing::Automatic, false});
   EXPECT_LT(inst.primitive_count(), flat.primitive_count());
+  // The round wires of the small scene are flattened, anything tessellated stays instanced.
+  EXPECT_GT(automatic.primitive_count(), inst.primitive_count());
   Pcg32 rng(3);
   int hits = 0;
   for (int i = 0; i < 2000; ++i) {
     const Vec3f o{(rng.next_float() - 0.5f) * 40, -50, (rng.next_float() - 0.5f) * 16};
     const Ray r = ray(o, {0.05f * (rng.next_float() - 0.5f), 1, 0.05f * (rng.next_float() - 0.5f)});
-    const auto a = inst.intersect(r), b = flat.intersect(r);
+    const auto a = inst.intersect(r), b = flat.intersect(r), c = automatic.intersect(r);
     ASSERT_EQ(a.has_value(), b.has_value());
+    ASSERT_EQ(a.has_value(), c.has_value());
     if (!a) continue;
     ++hits;
-    EXPECT_NEAR(a->t, b->t, 1e-3f);
-    EXPECT_EQ(a->element_id, b->element_id);
-    EXPECT_EQ(a->material, b->material);
-    EXPECT_NEAR(dot(a->ns, b->ns), 1.0f, 1e-3f);
+    for (const auto& other : {b, c}) {
+      EXPECT_NEAR(a->t, other->t, 1e-3f);
+      EXPECT_EQ(a->element_id, other->element_id);
+      EXPECT_EQ(a->material, other->material);
+      EXPECT_NEAR(dot(a->ns, other->ns), 1.0f, 1e-3f);
+    }
   }
   EXPECT_GT(hits, 200);
 }

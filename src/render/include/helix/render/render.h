@@ -122,8 +122,15 @@ struct BenchmarkStats {
   std::uint64_t traversal_rays = 0;
 };
 
+/// How the n equal elements of a layer reach the BVH.
+enum class Instancing {
+  Automatic,  // what render() does: see EmbreeScene (flatten round-wire prototypes within a memory budget)
+  Instanced,  // every prototype one BVH, placed by instances
+  Flattened,  // every instance baked into one world-space BVH
+};
+
 struct BenchmarkOptions {
-  bool flatten_instances = false;  // bake instances into one world-space scene
+  Instancing instancing = Instancing::Automatic;
   std::size_t max_recorded_rays = 1u << 20;
 };
 
