@@ -1,6 +1,7 @@
 #include "helix/render/color.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -133,6 +134,80 @@ Rgb to_rgb(const SampledSpectrum& L, const SampledWavelengths& lambda) {
 }
 
 float luminance(const SampledSpectrum& L, const SampledWavelengths& lambda) { return to_xyz(L, lambda).y; }
+
+// ---------------------------------------------------------------- wavelength sampling
+
+namespace {
+
+/// D65 x (|r| + |g| + |b|) on 1 nm bins, normalised to a pdf, with its CDF.
+struct RgbWavelengthTable {
+  static constexpr int kBins = int(kLambdaMax - kLambdaMin);
+  static constexpr double kSensitivityWeight = 0.6;
+  std::array<float, kBins> pdf{};
+  std::array<double, kBins + 1> cdf{};
+  RgbWavelengthTable() {
+    const Matrix3& m = constants().xyz_to_rgb;
+    double total = 0;
+    for (int i = 0; i < kBins; ++i) {
+      double f = 0;
+      for (int k = 0; k < 4; ++k) {  // average over the bin
+        const float l = kLambdaMin + float(i) + (float(k) + 0.5f) / 4;
+        const double xyz[3] = {cie_x(l), cie_y(l), cie_z(l)};
+        double sensitivity = 0;
+        for (int c = 0; c < 3; ++c) sensitivity += std::abs(m[c][0] * xyz[0] + m[c][1] * xyz[1] + m[c][2] * xyz[2]);
+        f += cie_d65(l) * sensitivity / 4;
+      }
+      // A floor keeps the tails samplable (their contribution is bounded by it).
+      pdf[std::size_t(i)] = float(f);
+      total += f;
+    }
+    const double floor = 1e-4 * total / kBins;
+    total = 0;
+    for (float& p : pdf) {
+      p = float(std::max(double(p), floor));
+      total += p;
+    }
+    for (int i = 0; i < kBins; ++i) {
+      // Mixed with the luminance-shaped density: saturated reflectances (copper's dark
+      // blue) then keep the precision of their bright channel.
+      const float visible = visible_wavelength_pdf(kLambdaMin + float(i) + 0.5f);
+      pdf[std::size_t(i)] = float(kSensitivityWeight * pdf[std::size_t(i)] / total + (1 - kSensitivityWeight) * visible);
+      cdf[std::size_t(i) + 1] = cdf[std::size_t(i)] + pdf[std::size_t(i)];
+    }
+    cdf[kBins] = 1;
+  }
+  float sample(float u) const {
+    const auto it = std::upper_bound(cdf.begin(), cdf.end(), double(u));
+    const int i = std::clamp(int(it - cdf.begin()) - 1, 0, kBins - 1);
+    const double t = (double(u) - cdf[std::size_t(i)]) / std::max(1e-30, double(pdf[std::size_t(i)]));
+    return std::clamp(kLambdaMin + float(i) + float(std::clamp(t, 0.0, 1.0)), kLambdaMin, kLambdaMax);
+  }
+};
+
+const RgbWavelengthTable& rgb_wavelength_table() {
+  static const RgbWavelengthTable table;  // immutable, computed once
+  return table;
+}
+
+}  // namespace
+
+float rgb_wavelength_pdf(float lambda_nm) {
+  if (!(lambda_nm >= kLambdaMin && lambda_nm <= kLambdaMax)) return 0;
+  const int i = std::min(int(lambda_nm - kLambdaMin), RgbWavelengthTable::kBins - 1);
+  return rgb_wavelength_table().pdf[std::size_t(i)];
+}
+
+SampledWavelengths sample_rgb_wavelengths(float u) {
+  const RgbWavelengthTable& table = rgb_wavelength_table();
+  SampledWavelengths s;
+  for (int i = 0; i < kSpectrumSamples; ++i) {
+    float up = u + static_cast<float>(i) / kSpectrumSamples;
+    if (up >= 1) up -= 1;
+    s.lambda[i] = table.sample(up);
+    s.pdf[i] = rgb_wavelength_pdf(s.lambda[i]);
+  }
+  return s;
+}
 
 // ---------------------------------------------------------------- RGB uplift
 

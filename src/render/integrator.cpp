@@ -149,7 +149,7 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
 
   const Sample2 film = ctx_.filter->sample(sampler.get_2d());
   const Sample2 lens = sampler.get_2d();
-  SampledWavelengths lambda = SampledWavelengths::sample_visible(sampler.get_1d());
+  SampledWavelengths lambda = sample_rgb_wavelengths(sampler.get_1d());
   Ray ray = ctx_.camera->generate_ray(x + 0.5 + film.x, y + 0.5 + film.y, lens);
 
   RadianceSample out;

@@ -30,6 +30,63 @@ TEST(SpectrumVisibleSampling, DensityIntegratesToOneAndInvertsTheCdf) {
   EXPECT_LE(sample_visible_wavelength(0.99999994f), kLambdaMax);
 }
 
+TEST(SpectrumRgbSampling, DensityIntegratesToOneAndInvertsTheCdf) {
+  double integral = 0;
+  for (int i = 0; i < 4700; ++i) integral += rgb_wavelength_pdf(360.05f + 0.1f * static_cast<float>(i)) * 0.1;
+  EXPECT_NEAR(integral, 1.0, 1e-4);
+  EXPECT_EQ(rgb_wavelength_pdf(359.0f), 0.0f);
+  for (float u : {0.01f, 0.2f, 0.5f, 0.77f, 0.99f}) {
+    const SampledWavelengths w = sample_rgb_wavelengths(u);
+    double cdf = 0;
+    for (float l = 360.05f; l < w.lambda[0]; l += 0.1f) cdf += rgb_wavelength_pdf(l) * 0.1;
+    EXPECT_NEAR(cdf, u, 2e-3) << "u=" << u;
+    EXPECT_FLOAT_EQ(w.pdf[0], rgb_wavelength_pdf(w.lambda[0]));
+  }
+}
+
+// Mean and per-channel variance of to_rgb over stratified hero wavelengths.
+struct RgbEstimate {
+  double mean[3] = {0, 0, 0};
+  double variance = 0;  // summed over channels, per sample
+};
+template <class Sample, class Spectrum>
+RgbEstimate estimate_rgb(Sample sample, Spectrum radiance, int n) {
+  RgbEstimate e;
+  double sq[3] = {0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    const SampledWavelengths w = sample((i + 0.5f) / float(n));
+    SampledSpectrum L;
+    for (int k = 0; k < kSpectrumSamples; ++k) L[k] = radiance(w.lambda[k]);
+    const Rgb c = to_rgb(L, w);
+    const double v[3] = {c.r, c.g, c.b};
+    for (int k = 0; k < 3; ++k) {
+      e.mean[k] += v[k] / n;
+      sq[k] += v[k] * v[k] / n;
+    }
+  }
+  for (int k = 0; k < 3; ++k) e.variance += sq[k] - e.mean[k] * e.mean[k];
+  return e;
+}
+
+TEST(SpectrumRgbSampling, UnbiasedAndLessColourNoiseThanLuminanceSampling) {
+  // D65 white, and a copper-like reflectance under D65 (dark blue, bright red).
+  const auto white = [](float l) { return d65_unit_luminance(l); };
+  const auto copper = [](float l) { return d65_unit_luminance(l) * (0.3f + 0.65f / (1 + std::exp(-(l - 570) / 15))); };
+  const auto rgb = [](float u) { return sample_rgb_wavelengths(u); };
+  const auto visible = [](float u) { return SampledWavelengths::sample_visible(u); };
+  for (int which = 0; which < 2; ++which) {
+    const auto f = [&](float l) { return which ? copper(l) : white(l); };
+    const RgbEstimate a = estimate_rgb(rgb, f, 200000), b = estimate_rgb(visible, f, 200000);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.mean[k], b.mean[k], 2e-3) << which << " channel " << k;
+    if (which == 0) {
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(a.mean[k], 1.0, 2e-3);
+    }
+    std::printf("%s: RGB variance %.5f (RGB-sensitivity mixture) vs %.5f (luminance-shaped)\n",
+                which ? "copper" : "white", a.variance, b.variance);
+    EXPECT_LT(a.variance, 0.5 * b.variance) << which << ": " << a.variance << " vs " << b.variance;
+  }
+}
+
 TEST(SpectrumVisibleSampling, HeroRotationsAndTermination) {
   SampledWavelengths w = SampledWavelengths::sample_visible(0.9f);
   for (int i = 0; i < kSpectrumSamples; ++i) {
