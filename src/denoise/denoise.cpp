@@ -42,6 +42,7 @@ Planes run_pipeline(DenoiseInputs& in, const DenoiseOptions& options, DenoiseSta
   params.ridge = options.ridge;
   params.collaborative = options.collaborative;
   params.stride = options.fit_stride;
+  params.leverage = options.bandwidths.size() > 1;  // only selection needs it
   // Cross-filtering: each half is regressed with weights computed on the other.
   std::vector<Filtered> a = regress(in.half[0], features, in.half[1], in.half_variance, in.ids, params);
   std::vector<Filtered> b = regress(in.half[1], features, in.half[0], in.half_variance, in.ids, params);

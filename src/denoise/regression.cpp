@@ -83,7 +83,7 @@ void solve_fit(const double (&a)[kMaxUnknowns][kMaxUnknowns], const double (&b)[
       }
       for (int i = 0; i < N; ++i) {
         const double v = z[i] * s[i];
-        finite = finite && std::isfinite(v) && std::fabs(v) < 1e30;
+        finite = finite && std::isfinite(v) && std::fabs(v) < 1e20;  // predictions stay far from overflow
         beta[i][c] = static_cast<float>(v);
       }
     }
@@ -201,25 +201,62 @@ float leverage(const Fit& fit, const Window& win, int n, int d) {
 }
 
 /// Collaborative reconstruction: the fit of window p predicts every q of the window,
-/// and adds w(p, q) * prediction to q's sums if q is in the tile.
-void scatter_predictions(const TileFit& t, const Window& win, int n, const Fit& fit, const NlmParams& params, int px,
-                         int py, std::vector<float>& sum, std::vector<float>& total, std::vector<float>& hat) {
-  const int r = params.window_radius, tw = t.tile.width();
-  int d = 0;
-  for (int dy = -r; dy <= r; ++dy) {
-    const int qy = py + dy;
-    for (int dx = -r; dx <= r; ++dx, ++d) {
-      const int qx = px + dx;
-      const float w = win.w[static_cast<std::size_t>(d)];
-      if (w == 0.0f || qx < t.tile.x0 || qx >= t.tile.x1 || qy < t.tile.y0 || qy >= t.tile.y1) continue;
-      const std::size_t q = static_cast<std::size_t>(qy - t.tile.y0) * tw + (qx - t.tile.x0);
-      for (int c = 0; c < 3; ++c) {
-        float pred = fit.beta[0][c];
-        for (int i = 1; i < n; ++i) pred += fit.beta[i][c] * win.col(i)[d];
-        sum[static_cast<std::size_t>(c) * t.tile.area() + q] += w * pred;
+/// and adds w(p, q) * prediction to q's sums if q is in the tile (and w^2 * leverage to
+/// its hat-matrix diagonal when `with_leverage`). Predictions and leverages are
+/// computed for the whole window at once, vectorised over the offsets.
+HELIX_DENOISE_HOT void scatter_predictions(const TileFit& t, const Window& win, int n, const Fit& fit,
+                                           const NlmParams& params, bool with_leverage, int px, int py,
+                                           std::vector<float>& sum, std::vector<float>& total,
+                                           std::vector<float>& hat) {
+  const int r = params.window_radius, tw = t.tile.width(), len = win.padded;
+  thread_local std::vector<float> pred, lev, z;
+  pred.resize(static_cast<std::size_t>(3) * len);
+  lev.assign(static_cast<std::size_t>(len), 0.0f);
+  for (int c = 0; c < 3; ++c) {
+    float* __restrict pc = pred.data() + static_cast<std::size_t>(c) * len;
+    const float b0 = fit.beta[0][c];
+    for (int d = 0; d < len; ++d) pc[d] = b0;
+    for (int i = 1; i < n; ++i) {
+      const float bi = fit.beta[i][c];
+      const float* __restrict xi = win.col(i);
+      for (int d = 0; d < len; ++d) pc[d] += bi * xi[d];
+    }
+  }
+  if (with_leverage && !fit.ok) {
+    std::fill(lev.begin(), lev.end(), static_cast<float>(1.0 / fit.total));  // the weighted mean
+  } else if (with_leverage) {
+    // z = L^-1 S x for every offset at once; leverage = |z|^2.
+    z.resize(static_cast<std::size_t>(n) * len);
+    for (int i = 0; i < n; ++i) {
+      float* __restrict zi = z.data() + static_cast<std::size_t>(i) * len;
+      const float si = static_cast<float>(fit.s[i]), inv = static_cast<float>(1.0 / fit.l[i][i]);
+      const float* __restrict xi = win.col(i);
+      for (int d = 0; d < len; ++d) zi[d] = si * xi[d];
+      for (int k = 0; k < i; ++k) {
+        const float lik = static_cast<float>(fit.l[i][k]);
+        const float* __restrict zk = z.data() + static_cast<std::size_t>(k) * len;
+        for (int d = 0; d < len; ++d) zi[d] -= lik * zk[d];
       }
+      float* __restrict l = lev.data();
+      for (int d = 0; d < len; ++d) {
+        zi[d] *= inv;
+        l[d] += zi[d] * zi[d];
+      }
+    }
+  }
+  // The window rows and columns that fall in the tile.
+  const int ya = std::max(-r, t.tile.y0 - py), yb = std::min(r, t.tile.y1 - 1 - py);
+  const int xa = std::max(-r, t.tile.x0 - px), xb = std::min(r, t.tile.x1 - 1 - px);
+  const std::size_t area = t.tile.area();
+  for (int dy = ya; dy <= yb; ++dy) {
+    const int d0 = (dy + r) * (2 * r + 1) + r;  // offset index of (0, dy)
+    const std::size_t q0 = static_cast<std::size_t>(py + dy - t.tile.y0) * tw + (px - t.tile.x0);
+    for (int dx = xa; dx <= xb; ++dx) {
+      const std::size_t d = static_cast<std::size_t>(d0 + dx), q = q0 + static_cast<std::size_t>(dx);
+      const float w = win.w[d];
+      for (int c = 0; c < 3; ++c) sum[static_cast<std::size_t>(c) * area + q] += w * pred[static_cast<std::size_t>(c) * len + d];
       total[q] += w;
-      hat[q] += w * w * leverage(fit, win, n, d);
+      hat[q] += w * w * lev[d];
     }
   }
 }
@@ -238,7 +275,7 @@ void regress_tile(const TileFit& t, const std::vector<float>& weights, int n, co
         load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
         fit_window(win, n, params.ridge, beta);
         for (int c = 0; c < 3; ++c) out.colour.at(c, x, y) = beta.beta[0][c];
-        out.leverage.at(0, x, y) = leverage(beta, win, n, centre);
+        out.leverage.at(0, x, y) = params.leverage ? leverage(beta, win, n, centre) : 0.0f;
       }
     return;
   }
@@ -252,7 +289,7 @@ void regress_tile(const TileFit& t, const std::vector<float>& weights, int n, co
     for (int x = x0; x < t.fitted.x1; x += stride) {
       load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
       fit_window(win, n, params.ridge, beta);
-      scatter_predictions(t, win, n, beta, params.window, x, y, sum, total, hat);
+      scatter_predictions(t, win, n, beta, params.window, params.leverage, x, y, sum, total, hat);
     }
   for (int y = t.tile.y0; y < t.tile.y1; ++y)
     for (int x = t.tile.x0; x < t.tile.x1; ++x) {
@@ -266,7 +303,7 @@ void regress_tile(const TileFit& t, const std::vector<float>& weights, int n, co
         load_window(t, weights, params.window, x - t.fitted.x0, y - t.fitted.y0, n, win);
         fit_window(win, n, params.ridge, beta);
         for (int c = 0; c < 3; ++c) out.colour.at(c, x, y) = beta.beta[0][c];
-        out.leverage.at(0, x, y) = leverage(beta, win, n, centre);
+        out.leverage.at(0, x, y) = params.leverage ? leverage(beta, win, n, centre) : 0.0f;
       }
     }
 }

@@ -26,6 +26,7 @@ struct RegressionParams {
   /// Collaborative only: windows are fitted at every stride-th pixel in x and y, and a
   /// pixel no such window covers (with its ids) gets its own.
   int stride = 2;
+  bool leverage = true;  // compute Filtered::leverage (for selection); else it is 0
 };
 
 /// A filtered half: its colour and, per pixel, the leverage d out(p) / d target(p) (the
