@@ -43,6 +43,13 @@ class PathIntegrator::Tracer {
   TraceCounters& counters_;
 };
 
+float PathIntegrator::regularized_roughness(float min_bsdf_pdf) const {
+  const float filter = ctx_.settings.filter_glossy;
+  if (!(filter > 0) || !std::isfinite(min_bsdf_pdf)) return 0;
+  const float blur_pdf = min_bsdf_pdf / filter;
+  return blur_pdf < 1 ? 0.5f * std::sqrt(1 - blur_pdf) : 0.0f;
+}
+
 bool PathIntegrator::compositing() const {
   return ctx_.backdrop_mode == BackdropDesc::Mode::Transparent ||
          ctx_.backdrop_mode == BackdropDesc::Mode::ShadowCatcher;
@@ -155,6 +162,7 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
   RadianceSample out;
   SampledSpectrum L(0.0f), beta(1.0f);
   Vertex prev;
+  float min_bsdf_pdf = INFINITY;  // over the path's non-specular bounces (regularization)
   const int max_depth = std::max(settings.max_depth, 1);
   for (int depth = 0;; ++depth) {
     const std::optional<SurfaceHit> hit = tracer.intersect(ray);
@@ -165,7 +173,7 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
     const Material& material = (*ctx_.materials)[material_index];
     const Frame3f frame = Frame3f::from_normal_and_tangent(hit->ns, hit->tangent);
     const Vec3f wo = -ray.direction;
-    const Bsdf bsdf = material.bsdf(lambda);
+    const Bsdf bsdf = material.bsdf(lambda, TransportMode::Radiance, regularized_roughness(min_bsdf_pdf));
     if (depth == 0) {
       record_first_hit(*hit, material_index, out);
       if (hit->backdrop && compositing()) {
@@ -192,6 +200,7 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
     if (!beta.is_finite() || beta.is_black()) break;
     here.bsdf_pdf = bs->pdf;
     here.specular = bs->is_specular();
+    if (!here.specular) min_bsdf_pdf = std::min(min_bsdf_pdf, bs->pdf);
     prev = here;
 
     if (depth + 1 >= settings.russian_roulette_depth) {

@@ -84,6 +84,9 @@ class PathIntegrator {
                       RadianceSample& out) const;
   Rgb finish(const SampledSpectrum& L, const SampledWavelengths& lambda, TraceCounters& counters) const;
   bool compositing() const;
+  /// The GGX alpha below which metals are not taken after bounces of smallest BSDF
+  /// density min_bsdf_pdf (settings.filter_glossy).
+  float regularized_roughness(float min_bsdf_pdf) const;
 
   const IntegratorContext& ctx_;
 };

@@ -167,10 +167,10 @@ Material::~Material() = default;
 float Material::eta_at(float lambda_nm) const { return interpolate(desc_.eta, lambda_nm); }
 float Material::k_at(float lambda_nm) const { return interpolate(desc_.k, lambda_nm); }
 
-Bsdf Material::bsdf(SampledWavelengths& lambda, TransportMode mode) const {
+Bsdf Material::bsdf(SampledWavelengths& lambda, TransportMode mode, float roughness_floor) const {
   switch (desc_.model) {
     case MaterialModel::Conductor:
-      return conductor_bsdf(lambda);
+      return conductor_bsdf(lambda, roughness_floor);
     case MaterialModel::Dielectric:
       return DielectricBsdf(TrowbridgeReitz(desc_.alpha_along, desc_.alpha_across), desc_.ior,
                             tables_->albedo.sample(lambda), mode);
@@ -182,7 +182,7 @@ Bsdf Material::bsdf(SampledWavelengths& lambda, TransportMode mode) const {
   return DiffuseBsdf(tables_->albedo.sample(lambda));
 }
 
-Bsdf Material::conductor_bsdf(const SampledWavelengths& lambda) const {
+Bsdf Material::conductor_bsdf(const SampledWavelengths& lambda, float roughness_floor) const {
   SampledSpectrum eta(1.0f), k(0.0f), f_avg(1.0f);
   if (!desc_.perfect_mirror_fresnel)
     for (int i = 0; i < kSpectrumSamples; ++i) {
@@ -190,8 +190,11 @@ Bsdf Material::conductor_bsdf(const SampledWavelengths& lambda) const {
       k[i] = tables_->k.at(lambda[i]);
       f_avg[i] = tables_->f_avg.at(lambda[i]);
     }
-  return ConductorBsdf(TrowbridgeReitz(desc_.alpha_along, desc_.alpha_across), eta, k, f_avg,
-                       tables_->conductor_albedo.get(), desc_.reflectance_scale, desc_.perfect_mirror_fresnel);
+  const bool blurred = roughness_floor > std::min(desc_.alpha_along, desc_.alpha_across);
+  const TrowbridgeReitz distribution(std::max(desc_.alpha_along, roughness_floor),
+                                     std::max(desc_.alpha_across, roughness_floor));
+  return ConductorBsdf(distribution, eta, k, f_avg, blurred ? nullptr : tables_->conductor_albedo.get(),
+                       desc_.reflectance_scale, desc_.perfect_mirror_fresnel);
 }
 
 Bsdf Material::plastic_bsdf(const SampledWavelengths& lambda) const {

@@ -539,6 +539,7 @@ void SceneBuilder::parse_render(const toml::table* table, render::RenderSettings
                                          : render::RenderSettings::Filter::Gaussian;
   if (auto v = r.number("filter_radius", {0, 16, true, false})) s.filter_radius = static_cast<float>(*v);
   if (auto v = r.number("clamp", detail::non_negative())) s.clamp = static_cast<float>(*v);
+  if (auto v = r.number("filter_glossy", detail::non_negative())) s.filter_glossy = static_cast<float>(*v);
   if (auto v = r.integer("threads", detail::closed(0, max_int))) s.threads = static_cast<int>(*v);
   if (auto b = r.boolean("curves_as_meshes")) s.curves_as_meshes = *b;
 }

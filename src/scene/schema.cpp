@@ -119,6 +119,7 @@ std::vector<TableSchema> make_schema() {
         {"filter", kString},
         {"filter_radius", kNumber},
         {"clamp", kNumber},
+        {"filter_glossy", kNumber},
         {"threads", kInteger},
         {"curves_as_meshes", kBool}}},
       {"output",

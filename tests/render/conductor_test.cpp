@@ -118,3 +118,28 @@ TEST(ConductorColour, SpectralPipelineMatchesCieReferenceForCopperAndBrass) {
 
 }  // namespace
 }  // namespace helix::render
+
+namespace helix::render {
+namespace {
+
+// Path regularization (render.filter_glossy): a roughness floor below the material's
+// alpha changes nothing; above it, the metal is exactly the rougher metal without
+// energy compensation, and sampling stays consistent with its pdf.
+TEST(ConductorRoughnessFloor, BlursOnlyWhenRougherThanTheMaterial) {
+  const Material polished(test::conductor(0.05f, 0.05f));
+  const Material rough(test::conductor(0.4f, 0.4f), Material::Options{false});
+  SampledWavelengths lambda = SampledWavelengths::sample_visible(0.61f);
+  const Vec3f wo = normalize(Vec3f(0.3f, 0.1f, 0.9f)), off_peak = normalize(Vec3f(0.2f, -0.5f, 0.8f));
+  const Bsdf nominal = polished.bsdf(lambda), floor_below = polished.bsdf(lambda, TransportMode::Radiance, 0.01f);
+  EXPECT_EQ(nominal.eval(wo, off_peak), floor_below.eval(wo, off_peak));
+  const Bsdf blurred = polished.bsdf(lambda, TransportMode::Radiance, 0.4f), reference = rough.bsdf(lambda);
+  const SampledSpectrum a = blurred.eval(wo, off_peak), b = reference.eval(wo, off_peak);
+  for (int i = 0; i < kSpectrumSamples; ++i) EXPECT_NEAR(a[i], b[i], 1e-5f * b[i]);
+  EXPECT_GT(a[0], 10 * nominal.eval(wo, off_peak)[0]);
+  const auto s = blurred.sample(wo, 0.5f, 0.3f, 0.7f);
+  ASSERT_TRUE(s);
+  EXPECT_NEAR(s->pdf, blurred.pdf(wo, s->wi), 1e-4f * s->pdf);
+}
+
+}  // namespace
+}  // namespace helix::render

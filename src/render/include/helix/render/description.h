@@ -172,6 +172,11 @@ struct RenderSettings {
   int max_depth = 12;
   int russian_roulette_depth = 4;
   float clamp = 0;             // 0 = no clamping (the default); else max sample luminance
+  /// Path regularization as Cycles' "Filter Glossy": after a bounce of BSDF density p
+  /// (the smallest so far), metals are at least as rough as GGX alpha
+  /// 0.5 sqrt(1 - p / filter_glossy). Blurs caustics (floor -> metal -> light) at a
+  /// small bias; 0 = off (unbiased, the default).
+  float filter_glossy = 0;
   std::uint64_t seed = 0;
   enum class Filter { Gaussian, BlackmanHarris, Box } filter = Filter::Gaussian;
   float filter_radius = 1.5f;  // pixels

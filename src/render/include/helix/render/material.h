@@ -30,7 +30,12 @@ class Material {
   /// BSDF at the path's wavelengths. Takes lambda by reference because a dispersive
   /// material must terminate the secondary wavelengths (none is dispersive yet: the
   /// dielectric IOR is constant over wavelength).
-  Bsdf bsdf(SampledWavelengths& lambda, TransportMode mode = TransportMode::Radiance) const;
+  /// roughness_floor: a GGX alpha below which a conductor's microfacets are not taken
+  /// (path regularization after a blurry bounce; 0 = the material as measured). The
+  /// energy compensation is dropped for a roughened metal (its table is the nominal
+  /// alpha's).
+  Bsdf bsdf(SampledWavelengths& lambda, TransportMode mode = TransportMode::Radiance,
+            float roughness_floor = 0) const;
   const MaterialDesc& desc() const { return desc_; }
 
   /// Spectral n, k of a conductor at a wavelength (linear interpolation, clamped ends).
@@ -39,7 +44,7 @@ class Material {
 
  private:
   struct Tables;
-  Bsdf conductor_bsdf(const SampledWavelengths& lambda) const;
+  Bsdf conductor_bsdf(const SampledWavelengths& lambda, float roughness_floor) const;
   Bsdf plastic_bsdf(const SampledWavelengths& lambda) const;
   MaterialDesc desc_;
   std::unique_ptr<const Tables> tables_;
