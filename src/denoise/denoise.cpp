@@ -20,12 +20,19 @@ namespace {
 /// Albedo (3), normal (3) and depth (1), prefiltered, as one 7-channel buffer.
 Planes prefiltered_features(const DenoiseInputs& in, const DenoiseOptions& options) {
   // Features are far less noisy than colour: a small window and patch suffice.
+  Planes features(in.width, in.height, 7);
+  if (!options.prefilter_features) {
+    int c = 0;
+    for (const Planes* group : {&in.albedo, &in.normal, &in.depth})
+      for (int k = 0; k < group->channels; ++k)
+        std::copy(group->plane(k), group->plane(k) + group->plane_size(), features.plane(c++));
+    return features;
+  }
   const NlmParams params{std::min(3, options.window_radius), std::min(2, options.patch_radius)};
   constexpr float kBandwidth = 0.5f;
   const Planes albedo = prefilter_feature(in.albedo, in.albedo_variance, in.ids, params, kBandwidth);
   const Planes normal = prefilter_feature(in.normal, in.normal_variance, in.ids, params, kBandwidth);
   const Planes depth = prefilter_feature(in.depth, in.depth_variance, in.ids, params, kBandwidth);
-  Planes features(in.width, in.height, 7);
   int c = 0;
   for (const Planes* group : {&albedo, &normal, &depth})
     for (int k = 0; k < group->channels; ++k)

@@ -59,6 +59,7 @@ struct DenoiseOptions {
   // Switches for tests and negative controls; leave them on.
   bool use_ids = true;        // zero weight across id.element / id.material boundaries
   bool repair_fireflies = true;
+  bool prefilter_features = true;  // NL-means on albedo, normal and depth first
 };
 
 struct DenoiseStats {
