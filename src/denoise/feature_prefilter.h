@@ -1,5 +1,5 @@
 #pragma once
-// Feature prefiltering (NFOR section 4.1): the albedo, normal and depth AOVs are averages
+// Feature prefiltering (as in NFOR): the albedo, normal and depth AOVs are averages
 // of a few samples and carry noise of their own (depth of field, glossy edges, the wire
 // silhouettes). Noisy features bias a regression toward the noise, so each feature is
 // first smoothed by NL-means guided by itself and its variance, with the id guard.

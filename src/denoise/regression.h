@@ -1,5 +1,5 @@
 #pragma once
-// Weighted first-order regression (NFOR section 4.2). For every pixel p the colour of the
+// Weighted first-order regression (the core of NFOR). For every pixel p the colour of the
 // pixels q of its window is fitted, by weighted least squares, as an affine function of
 // their (prefiltered) features:
 //

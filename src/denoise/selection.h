@@ -1,5 +1,5 @@
 #pragma once
-// Selection between candidate filters (NFOR section 4.3 chooses between bandwidths per
+// Selection between candidate filters (NFOR chooses between filter parameters per
 // pixel from an error estimate). Each candidate filtered both halves: a = half 0 with
 // weights from half 1, b the other way round. Given the other half, each is linear in
 // the half it filters, a = H h0, so Stein's unbiased risk estimate (SURE; as in Li, Wu

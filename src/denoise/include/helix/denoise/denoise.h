@@ -13,8 +13,15 @@
 //                         the prefilter and the regression share, with the id guard
 //   regression.cpp        weighted first-order regression on the features, cross-filtered:
 //                         half 0 with weights from half 1 and the other way round
-//   selection.cpp         per-pixel choice between filter bandwidths from the error each
-//                         half's result makes against the other half
+//   selection.cpp         per-pixel choice between filter bandwidths by Stein's unbiased
+//                         risk estimate, from the regression's leverage
+//
+// Where this differs from the paper: the features have no half buffers of their own, so
+// they are prefiltered by plain (not cross) NL-means; the regression window is 11x11 and
+// windows are fitted at every second pixel in x and y (DenoiseOptions::fit_stride) to
+// meet the time budget at 1600x1000; the normal equations get a small relative ridge;
+// the error estimate for selection is SURE, which is exact for a filter that is linear
+// in the half it filters; fireflies are repaired before filtering (outliers.h).
 //
 // Input channels (all required unless marked):
 //   R G B [A]                           beauty (mean of all samples), linear Rec.709
