@@ -8,7 +8,7 @@
 
 namespace helix::denoise {
 
-inline constexpr int kTileSize = 64;
+inline constexpr int kTileSize = 96;
 
 template <class F>
 void for_each_tile(int width, int height, F&& body) {
