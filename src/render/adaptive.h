@@ -5,6 +5,14 @@
 // pixel on; as Dammertz et al. ("A Hierarchical Automatic Stopping Condition for Monte
 // Carlo Global Illumination", WSCG 2010) and Cycles do, the error is pooled over a
 // window, and a pixel stops only when every pixel of its neighbourhood has converged.
+//
+// Where the samples go: a pixel of squared relative error e^2 after N samples loses
+// about e^2 / N of it per further sample. Stopping a pixel once its error is below a
+// fixed threshold spends as many samples as uniform sampling for the same mean error
+// (N ~ e^2 everywhere); stopping it once that gain is below a fixed value lambda gives
+// N ~ e, the allocation that minimises the image's mean squared relative error for a
+// given number of samples. So the threshold tau is read as: a pixel at min_spp stops
+// at relative error tau, one with k times more samples at sqrt(k) tau.
 #include <vector>
 
 #include "film.h"
@@ -16,14 +24,20 @@ namespace helix::render {
 /// samples, and following the faster convergence of stratified ones.
 double half_buffer_variance(const PixelState& p, int c);
 
-/// Relative standard error of a pixel's luminance, relative to max(Y, ~0.1): dark
-/// tones are judged by their absolute error (they hide noise on a display).
-double relative_error(const PixelState& p);
+/// Expected loss of squared relative error per further sample, e^2 / N, with e^2 the
+/// pixel's i.i.d. luminance variance (many degrees of freedom) scaled by the 5x5-window
+/// ratio of the half-buffer estimate to it, relative to max(Y, ~0.1)^2; dilated to the
+/// 3x3 neighbourhood's largest (so that no pixel rests while its neighbours are noisy).
+std::vector<double> marginal_gain(const std::vector<PixelState>& pixels, int width, int height);
 
-/// Marks pixels converged when they have at least min_spp samples and the windowed
-/// error of every pixel in their 3x3 neighbourhood is below threshold.
+/// Marks pixels converged when they have at least min_spp samples and a marginal gain
+/// below threshold^2 / min_spp (see the top of the file).
 void update_convergence(std::vector<PixelState>& pixels, int width, int height, double threshold,
                         std::uint32_t min_spp);
+
+/// Time-limited rendering without a threshold: for the next round, rest every pixel
+/// whose marginal gain is below the median, so the samples go where the error is.
+void rest_quiet_half(std::vector<PixelState>& pixels, int width, int height);
 
 /// Per-pixel variance of the mean for channel c: the i.i.d. estimate (many degrees of
 /// freedom, but too large for Owen-scrambled Sobol points) times the ratio of the

@@ -82,7 +82,8 @@ struct PixelState {
   float first_depth = 1e10f;
   std::int32_t element = -1, layer = -1, material = -1;
   std::uint32_t samples = 0;
-  bool converged = false;
+  bool converged = false;  // takes no more samples
+  bool resting = false;    // takes none in the current round (time-limited adaptivity)
 
   void add(const RadianceSample& s, std::uint32_t index);
   double mean(int c) const { return radiance.mean(c, samples); }

@@ -12,6 +12,9 @@ namespace helix::render {
 namespace {
 
 constexpr int kTileSize = 16;
+// With a time limit and no threshold, every pixel gets this many samples before the
+// rounds start to favour the noisy ones.
+constexpr std::uint32_t kTimeLimitedPilot = 16;
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -72,7 +75,7 @@ void TileScheduler::record(const std::vector<RecordedRay>& rays) {
   recorder_->rays.insert(recorder_->rays.end(), rays.begin(), rays.begin() + std::ptrdiff_t(std::min(room, rays.size())));
 }
 
-void TileScheduler::render_tile(const Tile& tile, std::vector<PixelState>& pixels, std::uint32_t target) {
+void TileScheduler::render_tile(const Tile& tile, std::vector<PixelState>& pixels, std::uint32_t count) {
   TraceCounters counters;
   std::vector<RecordedRay> recorded;
   if (recorder_) {
@@ -83,8 +86,9 @@ void TileScheduler::render_tile(const Tile& tile, std::vector<PixelState>& pixel
   for (int y = tile.y0; y < tile.y1 && !should_stop(); ++y)
     for (int x = tile.x0; x < tile.x1; ++x) {
       PixelState& px = pixels[std::size_t(y) * std::size_t(window_.width) + std::size_t(x)];
-      if (px.converged) continue;
-      for (std::uint32_t i = px.samples; i < target; ++i, ++samples)
+      if (px.converged || px.resting) continue;
+      const std::uint32_t end = std::min(max_spp_, px.samples + count);
+      for (std::uint32_t i = px.samples; i < end; ++i, ++samples)
         px.add(integrator_.sample(x + window_.x0, y + window_.y0, i, counters), i);
       if (px.samples >= max_spp_) px.converged = true;
     }
@@ -98,14 +102,18 @@ void TileScheduler::render_tile(const Tile& tile, std::vector<PixelState>& pixel
 RenderStats TileScheduler::run(std::vector<PixelState>& pixels) {
   start_s_ = now_s();
   // Adaptive: everyone gets min_spp, then rounds of half that; uniform: rounds of 16.
+  // A pixel takes at most one round's samples per round (one that rested does not
+  // catch up), until it converges or reaches max_spp.
   const std::uint32_t round = adaptive_ ? std::max<std::uint32_t>(4, min_spp_ / 2) : 16;
-  for (std::uint32_t target = std::min(max_spp_, adaptive_ ? min_spp_ : round);; target = std::min(max_spp_, target + round)) {
+  std::uint32_t count = adaptive_ ? min_spp_ : round;
+  for (std::uint32_t pilot = 0;; pilot += count, count = round) {
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tiles_.size(), 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      for (std::size_t t = r.begin(); t != r.end(); ++t) render_tile(tiles_[t], pixels, target);
+      for (std::size_t t = r.begin(); t != r.end(); ++t) render_tile(tiles_[t], pixels, count);
     });
-    if (stop_ || target >= max_spp_) break;
+    if (stop_ || std::all_of(pixels.begin(), pixels.end(), [](const PixelState& p) { return p.converged; })) break;
     if (adaptive_) update_convergence(pixels, window_.width, window_.height, settings_.noise_threshold, min_spp_);
-    if (std::all_of(pixels.begin(), pixels.end(), [](const PixelState& p) { return p.converged; })) break;
+    else if (settings_.time_limit_s > 0 && pilot + count >= kTimeLimitedPilot)
+      rest_quiet_half(pixels, window_.width, window_.height);
   }
   RenderStats stats;
   stats.time_s = now_s() - start_s_;

@@ -29,7 +29,8 @@ class TileScheduler {
   struct Tile {
     int x0, y0, x1, y1;
   };
-  void render_tile(const Tile& tile, std::vector<PixelState>& pixels, std::uint32_t target);
+  /// Up to `count` more samples for every pixel of the tile that is neither converged nor resting.
+  void render_tile(const Tile& tile, std::vector<PixelState>& pixels, std::uint32_t count);
   bool should_stop();
   void report(bool done);
   void record(const std::vector<RecordedRay>& rays);

@@ -16,6 +16,7 @@ helix_unit_test(render_tests
   render_scene_test.cpp
   sampler_test.cpp
   lights_test.cpp
+  adaptive_test.cpp
   render_image_test.cpp
   LIBS helix_render)
 # White-box tests of the renderer's private parts (Embree scene, lights, sampler, film).
