@@ -159,8 +159,7 @@ RenderSummary render_scene(const RenderRequest& request, const std::atomic<bool>
     img.metadata["helix:full_size"] = fmt::format("{}x{}", output.full_width, output.full_height);
   }
   if (output.stats.cancelled) img.metadata["helix:incomplete"] = "cancelled";
-  // TODO(scene): default from the scene's render.denoise once the scene format has it.
-  if (request.denoise.value_or(false)) {
+  if (request.denoise.value_or(scene.output.denoise)) {
     denoise::DenoiseOptions options;
     options.threads = description.settings.threads;
     denoise::DenoiseStats stats;

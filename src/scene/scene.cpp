@@ -70,7 +70,7 @@ class SceneBuilder {
   void parse_lights(const toml::array* lights, render::SceneDescription& d);
   render::StudioDesc parse_studio(const toml::table* table, bool has_lights);
   render::BackdropDesc parse_backdrop(const toml::table* table, std::string& material, Rgb& color);
-  void parse_render(const toml::table* table, render::RenderSettings& s);
+  void parse_render(const toml::table* table, render::RenderSettings& s, OutputSpec& o);
   void parse_output(const toml::table* table, render::RenderSettings& s, OutputSpec& o);
 
   const toml::table* section(std::string_view key) const {
@@ -516,7 +516,7 @@ render::BackdropDesc SceneBuilder::parse_backdrop(const toml::table* table, std:
 
 // ---------------------------------------------------------------- settings
 
-void SceneBuilder::parse_render(const toml::table* table, render::RenderSettings& s) {
+void SceneBuilder::parse_render(const toml::table* table, render::RenderSettings& s, OutputSpec& o) {
   if (!table) return;
   Reader r(*table, "render", out_);
   const auto max_int = static_cast<double>(std::numeric_limits<int>::max());
@@ -540,6 +540,7 @@ void SceneBuilder::parse_render(const toml::table* table, render::RenderSettings
   if (auto v = r.number("filter_radius", {0, 16, true, false})) s.filter_radius = static_cast<float>(*v);
   if (auto v = r.number("clamp", detail::non_negative())) s.clamp = static_cast<float>(*v);
   if (auto v = r.number("filter_glossy", detail::non_negative())) s.filter_glossy = static_cast<float>(*v);
+  if (auto b = r.boolean("denoise")) o.denoise = *b;
   if (auto v = r.integer("threads", detail::closed(0, max_int))) s.threads = static_cast<int>(*v);
   if (auto b = r.boolean("curves_as_meshes")) s.curves_as_meshes = *b;
 }
@@ -608,7 +609,7 @@ void SceneBuilder::build(Scene& scene) {
   d.backdrop = parse_backdrop(section("backdrop"), backdrop_reference_, backdrop_color_);
   if (!backdrop_reference_.empty() && d.backdrop.mode != render::BackdropDesc::Mode::None)
     use_material(backdrop_reference_, Reader(*section("backdrop"), "backdrop", out_).where("material"));
-  parse_render(section("render"), d.settings);
+  parse_render(section("render"), d.settings, scene.output);
   parse_output(section("output"), d.settings, scene.output);
 
   // Named strands the cable does not use are still checked (ranges, references), as

@@ -120,6 +120,7 @@ std::vector<TableSchema> make_schema() {
         {"filter_radius", kNumber},
         {"clamp", kNumber},
         {"filter_glossy", kNumber},
+        {"denoise", kBool},
         {"threads", kInteger},
         {"curves_as_meshes", kBool}}},
       {"output",

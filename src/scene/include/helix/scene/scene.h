@@ -35,6 +35,7 @@ struct OutputSpec {
   std::string view;                 // OCIO view; empty = the config's default
   std::string look;                 // OCIO look; empty = none
   double exposure = 0;              // stops
+  bool denoise = false;             // render.denoise: NFOR-denoise the image before writing
 
   /// directory / name (no extension).
   std::filesystem::path base_path() const { return directory / name; }
