@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 
@@ -175,10 +176,21 @@ struct RgbWavelengthTable {
       cdf[std::size_t(i) + 1] = cdf[std::size_t(i)] + pdf[std::size_t(i)];
     }
     cdf[kBins] = 1;
+    build_guide();
+  }
+  // guide[j]: the bin holding u = j / kGuide, where a sample's search starts.
+  static constexpr int kGuide = 512;
+  std::array<std::uint16_t, kGuide + 1> guide{};
+  void build_guide() {
+    int bin = 0;
+    for (int j = 0; j <= kGuide; ++j) {
+      while (bin + 1 < kBins && cdf[std::size_t(bin) + 1] <= double(j) / kGuide) ++bin;
+      guide[std::size_t(j)] = std::uint16_t(bin);
+    }
   }
   float sample(float u) const {
-    const auto it = std::upper_bound(cdf.begin(), cdf.end(), double(u));
-    const int i = std::clamp(int(it - cdf.begin()) - 1, 0, kBins - 1);
+    int i = guide[std::min<std::size_t>(kGuide, std::size_t(u * kGuide))];
+    while (i + 1 < kBins && cdf[std::size_t(i) + 1] <= double(u)) ++i;
     const double t = (double(u) - cdf[std::size_t(i)]) / std::max(1e-30, double(pdf[std::size_t(i)]));
     return std::clamp(kLambdaMin + float(i) + float(std::clamp(t, 0.0, 1.0)), kLambdaMin, kLambdaMax);
   }
