@@ -35,12 +35,12 @@ render: build
 	$(HELIX) render scenes/default.toml -o out/default
 	@echo "make render: wrote $(CURDIR)/out/default.exr and $(CURDIR)/out/default.png"
 
-# Catalog renders of every scene, PNG only. On 2 cores each scene takes about 2 minutes
-# (the time limit); raise it or the size on a bigger machine.
+# Catalog renders of every scene, PNG only, 1600x1000, denoised (render.denoise is on in
+# scenes/lib/studio.toml). On 2 cores each scene takes about a minute: 45 s of path
+# tracing (the time limit; rounds favour the noisiest pixels), then the denoiser.
 gallery: build
-	$(HELIX) batch scenes/ -o gallery/ --set output.width=1200 --set output.height=750 \
-	  --set 'output.formats=["png"]' --set render.spp=256 --set render.noise_threshold=0.02 \
-	  --set render.time_limit=110 --set render.clamp=16
+	$(HELIX) batch scenes/ -o gallery/ --set output.width=1600 --set output.height=1000 \
+	  --set 'output.formats=["png"]' --set render.spp=1024 --set render.time_limit=45
 
 bench: build
 	$(HELIX) bench scenes/default.toml
