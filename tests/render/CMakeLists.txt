@@ -13,11 +13,13 @@ helix_unit_test(render_bsdf_tests
 
 # Embree scene, sampler, lights, camera, film and integrator tests.
 helix_unit_test(render_tests
-  render_scene_test.cpp
+  embree_scene_test.cpp
+  camera_test.cpp
+  studio_test.cpp
   sampler_test.cpp
   lights_test.cpp
   adaptive_test.cpp
-  render_image_test.cpp
+  integrator_test.cpp
   LIBS helix_render)
 # White-box tests of the renderer's private parts (Embree scene, lights, sampler, film).
 target_include_directories(render_tests PRIVATE ${HELIX_SOURCE_DIR}/src/render)
