@@ -17,6 +17,7 @@
 
 #include "helix/core/error.h"
 #include "helix/render/color.h"
+#include "sampling_test_util.h"
 
 namespace helix::render {
 namespace {
@@ -51,33 +52,6 @@ SampledWavelengths single_wavelength(float lambda) {
 
 Rgb project_radiance(const EnvironmentMap& map, float u, float v) {
   return project([&](float l) { return map.radiance(u, v, single_wavelength(l))[0]; });
-}
-
-// Chi-square goodness of fit; bins with expected count < 5 are pooled. Accepted at
-// significance ~1e-4 (Wilson-Hilferty approximation).
-::testing::AssertionResult chi_square_ok(const std::vector<double>& observed, const std::vector<double>& expected) {
-  double chi2 = 0, pooled_obs = 0, pooled_exp = 0;
-  int dof = -1;
-  for (std::size_t i = 0; i < observed.size(); ++i) {
-    if (expected[i] < 5) {
-      pooled_obs += observed[i];
-      pooled_exp += expected[i];
-      continue;
-    }
-    chi2 += (observed[i] - expected[i]) * (observed[i] - expected[i]) / expected[i];
-    ++dof;
-  }
-  if (pooled_exp >= 5) {
-    chi2 += (pooled_obs - pooled_exp) * (pooled_obs - pooled_exp) / pooled_exp;
-    ++dof;
-  } else if (pooled_obs > 5 + 5 * pooled_exp) {
-    return ::testing::AssertionFailure() << pooled_obs << " samples where the pdf expects " << pooled_exp;
-  }
-  if (dof < 1) return ::testing::AssertionFailure() << "too few bins";
-  const double k = dof;
-  const double z = (std::cbrt(chi2 / k) - (1 - 2 / (9 * k))) / std::sqrt(2 / (9 * k));
-  if (z > 3.8) return ::testing::AssertionFailure() << "chi2 " << chi2 << " dof " << dof << " z " << z;
-  return ::testing::AssertionSuccess() << "chi2 " << chi2 << " dof " << dof;
 }
 
 std::string write_exr(const std::string& name, const std::vector<float>& rgb, int w, int h) {
