@@ -20,6 +20,7 @@ function(helix_e2e_test name)
   target_compile_definitions(${name} PRIVATE
     HELIX_SOURCE_DIR="${HELIX_SOURCE_DIR}" HELIX_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
     HELIX_EXECUTABLE="$<TARGET_FILE:helix>")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   add_dependencies(${name} helix)
   gtest_discover_tests(${name} PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -1,8 +1,6 @@
 // `helix denoise` as a user runs it: exit codes, messages, outputs and determinism.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -13,36 +11,16 @@
 #include "helix/image/color_management.h"
 #include "helix/image/image.h"
 #include "synthetic.h"
+#include "e2e_support.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-Result run_helix(const std::string& args) {
-  const std::string command = std::string(HELIX_EXECUTABLE) + " " + args + " 2>&1";
-  Result run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) run.out += buffer.data();
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(HELIX_TEST_OUTPUT_DIR) / "e2e" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string quote(const fs::path& p) { return "'" + p.string() + "'"; }
+using helix::test::fresh_dir;
+using helix::test::quote;
+using helix::test::run_helix;
+using Result = helix::test::RunResult;
 
 fs::path write_render(const fs::path& dir, const std::string& name) {
   helix::denoise::test::Synthetic s;

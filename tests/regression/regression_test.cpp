@@ -30,6 +30,7 @@
 #include "helix/image/color_management.h"
 #include "helix/image/compare.h"
 #include "helix/image/image.h"
+#include "e2e_support.h"
 
 namespace fs = std::filesystem;
 using helix::image::Image;
@@ -58,15 +59,9 @@ bool updating() {
 }
 
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string command = std::string(HELIX_EXECUTABLE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return -1;
-  std::array<char, 4096> buffer{};
-  std::string text;
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) text += buffer.data();
-  const int status = pclose(pipe);
-  if (output != nullptr) *output = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  const helix::test::RunResult result = helix::test::run_helix(args);
+  if (output != nullptr) *output = result.out;
+  return result.exit_code;
 }
 
 /// Renders scene `name` (+ extra --set arguments) with the given samples and seed to
