@@ -24,16 +24,12 @@ double window_sum(int x, int y, int radius, int width, int height, F f) {
   return s;
 }
 
-}  // namespace
-
-double half_buffer_variance(const PixelState& p, int c) {
-  const double ne = (p.samples + 1) / 2, no = p.samples / 2;
-  if (no < 1) return 0;
-  const double d = p.even_mean(c) - p.odd_mean(c);
-  return d * d / (double(p.samples) * (1 / ne + 1 / no));
+/// Variance of the mean from the difference d of the two half means (halves of
+/// (n+1)/2 and n/2 samples).
+double variance_from_halves(double d, std::uint32_t n) {
+  const double ne = (n + 1) / 2, no = n / 2;
+  return no < 1 ? 0.0 : d * d / (double(n) * (1 / ne + 1 / no));
 }
-
-namespace {
 
 /// i.i.d. variance of the mean of one channel (many degrees of freedom).
 double iid_variance(const PixelState& p, int c) {
@@ -48,36 +44,49 @@ double luminance_iid_variance(const PixelState& p) {
              kRec709LuminanceB * std::sqrt(iid_variance(p, 2)));
 }
 double luminance_half_variance(const PixelState& p) {
-  const double ne = (p.samples + 1) / 2, no = p.samples / 2;
-  if (no < 1) return 0;
-  const double d = luminance_of(p.even_mean(0), p.even_mean(1), p.even_mean(2)) -
-                   luminance_of(p.odd_mean(0), p.odd_mean(1), p.odd_mean(2));
-  return d * d / (double(p.samples) * (1 / ne + 1 / no));
+  return variance_from_halves(luminance_of(p.even_mean(0), p.even_mean(1), p.even_mean(2)) -
+                                  luminance_of(p.odd_mean(0), p.odd_mean(1), p.odd_mean(2)),
+                              p.samples);
+}
+
+/// The i.i.d. variances scaled by the ratio of the half-buffer estimates to them over
+/// a 5x5 window: many degrees of freedom, and the stratified samples' efficiency there.
+std::vector<double> scaled_by_local_ratio(const std::vector<double>& iid, const std::vector<double>& half, int width,
+                                          int height) {
+  const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
+  std::vector<double> out(iid.size());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const double sum_iid = window_sum(x, y, 2, width, height, [&](int i, int j) { return iid[index(i, j)]; });
+      const double sum_half = window_sum(x, y, 2, width, height, [&](int i, int j) { return half[index(i, j)]; });
+      const double ratio = sum_iid > 0 && std::isfinite(sum_iid) ? sum_half / sum_iid : 1.0;
+      const double v = iid[index(x, y)] * (std::isfinite(ratio) ? ratio : 1.0);
+      out[index(x, y)] = std::isfinite(v) ? v : 0.0;
+    }
+  return out;
 }
 
 }  // namespace
 
+double half_buffer_variance(const PixelState& p, int c) {
+  return variance_from_halves(p.even_mean(c) - p.odd_mean(c), p.samples);
+}
+
 std::vector<double> marginal_gain(const std::vector<PixelState>& pixels, int width, int height) {
   const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
-  // Squared relative error of each pixel: its i.i.d. variance (many degrees of
-  // freedom) scaled by the ratio of the half-buffer estimate to it over a 5x5 window
-  // (how much better than i.i.d. the stratified samples do there).
   std::vector<double> iid(pixels.size()), half(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     iid[i] = luminance_iid_variance(pixels[i]);
     half[i] = luminance_half_variance(pixels[i]);
   }
+  const std::vector<double> variance = scaled_by_local_ratio(iid, half, width, height);
   std::vector<double> gain(pixels.size());
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const PixelState& p = pixels[index(x, y)];
-      const double sum_iid = window_sum(x, y, 2, width, height, [&](int i, int j) { return iid[index(i, j)]; });
-      const double sum_half = window_sum(x, y, 2, width, height, [&](int i, int j) { return half[index(i, j)]; });
-      const double ratio = sum_iid > 0 ? sum_half / sum_iid : 1.0;
-      const double y_mean = luminance_of(p.mean(0), p.mean(1), p.mean(2));
-      const double error_sq = iid[index(x, y)] * ratio / (y_mean * y_mean + kDarkLuminance * kDarkLuminance);
-      gain[index(x, y)] = p.samples < 2 ? INFINITY : error_sq / p.samples;
-    }
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const PixelState& p = pixels[i];
+    const double y_mean = luminance_of(p.mean(0), p.mean(1), p.mean(2));
+    const double error_sq = variance[i] / (y_mean * y_mean + kDarkLuminance * kDarkLuminance);
+    gain[i] = p.samples < 2 ? INFINITY : error_sq / p.samples;
+  }
   std::vector<double> dilated(pixels.size());
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
@@ -111,21 +120,12 @@ void rest_quiet_half(std::vector<PixelState>& pixels, int width, int height) {
 std::vector<float> pixel_variance(const std::vector<PixelState>& pixels, int width, int height, int c) {
   std::vector<double> iid(pixels.size()), half(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
-    const PixelState& p = pixels[i];
-    const double n = p.samples;
-    iid[i] = n > 1 ? std::max(0.0, (p.radiance.sum_sq[c] - p.radiance.sum[c] * p.radiance.sum[c] / n) / (n - 1)) / n : 0.0;
-    half[i] = half_buffer_variance(p, c);
+    iid[i] = iid_variance(pixels[i], c);
+    half[i] = half_buffer_variance(pixels[i], c);
   }
-  std::vector<float> out(pixels.size());
-  for (int y = 0; y < height; ++y)
-    for (int x = 0; x < width; ++x) {
-      const auto index = [&](int i, int j) { return std::size_t(j) * std::size_t(width) + std::size_t(i); };
-      const double sum_iid = window_sum(x, y, 2, width, height, [&](int i, int j) { return iid[index(i, j)]; });
-      const double sum_half = window_sum(x, y, 2, width, height, [&](int i, int j) { return half[index(i, j)]; });
-      const double ratio = sum_iid > 0 && std::isfinite(sum_iid) ? sum_half / sum_iid : 1.0;
-      const double v = iid[index(x, y)] * (std::isfinite(ratio) ? ratio : 1.0);
-      out[index(x, y)] = float(std::clamp(std::isfinite(v) ? v : 0.0, 0.0, 1e30));
-    }
+  const std::vector<double> variance = scaled_by_local_ratio(iid, half, width, height);
+  std::vector<float> out(variance.size());
+  for (std::size_t i = 0; i < variance.size(); ++i) out[i] = float(std::clamp(variance[i], 0.0, 1e30));
   return out;
 }
 

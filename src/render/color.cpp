@@ -158,10 +158,10 @@ struct RgbWavelengthTable {
         for (int c = 0; c < 3; ++c) sensitivity += std::abs(m[c][0] * xyz[0] + m[c][1] * xyz[1] + m[c][2] * xyz[2]);
         f += cie_d65(l) * sensitivity / 4;
       }
-      // A floor keeps the tails samplable (their contribution is bounded by it).
       pdf[std::size_t(i)] = float(f);
       total += f;
     }
+    // A floor keeps the tails samplable (their contribution is bounded by it).
     const double floor = 1e-4 * total / kBins;
     total = 0;
     for (float& p : pdf) {

@@ -65,16 +65,16 @@ geometry::TriangleMesh tessellate_round_bspline(const geometry::RoundBSpline& cu
 class EmbreeScene {
  public:
   /// Instancing::Automatic flattens the instances of prototypes made of round-wire
-  /// curves (measured on the bench rope: 1.26x the traversal speed of instancing for
-  /// 1.3x its tiny memory) while their flattened BVH stays within kFlattenBudgetBytes,
-  /// and keeps tessellated prototypes instanced (there instancing measured both faster
-  /// and smaller).
+  /// curves (helix bench, bench rope: 1.4x the traversal speed of instancing, 2.0 MiB
+  /// against 1.2) while their flattened BVH stays within kFlattenBudgetBytes, and keeps
+  /// tessellated prototypes instanced: flattened they rendered 1.2x faster too, but
+  /// took 1.2 and 2.8 GB (bench rope, default scene) against 0.8 and 1.3 GB.
   struct Options {
     Instancing instancing = Instancing::Automatic;
     bool curves_as_meshes = false;
   };
   static constexpr std::int64_t kFlattenBudgetBytes = std::int64_t(512) << 20;
-  /// Embree's memory per flattened curve segment (BVH and vertices, measured ~130 B).
+  /// Embree's memory per flattened curve segment (BVH and vertices; an estimate).
   static constexpr std::int64_t kBytesPerCurveSegment = 160;
 
   EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> world_meshes, const Options& options);

@@ -84,7 +84,7 @@ SampledSpectrum PathIntegrator::light_reached(const Ray& ray, float t_hit, const
 }
 
 SampledSpectrum PathIntegrator::sample_direct(const SurfaceHit& hit, const Bsdf& bsdf, const Frame3f& frame,
-                                              const Vec3f& wo, const Vertex& here, SobolSampler& sampler,
+                                              const Vec3f& wo_local, const Vertex& here, SobolSampler& sampler,
                                               const SampledWavelengths& lambda, Tracer& tracer) const {
   const float u_light = sampler.get_1d();
   const Sample2 u = sampler.get_2d();
@@ -95,11 +95,11 @@ SampledSpectrum PathIntegrator::sample_direct(const SurfaceHit& hit, const Bsdf&
   const auto ls = light.sample(here.light_ctx, u, lambda);
   if (!ls || !(ls->pdf > 0) || ls->L.is_black()) return SampledSpectrum(0.0f);
   const Vec3f wi_local = frame.to_local(ls->wi);
-  const SampledSpectrum f = bsdf.eval(frame.to_local(wo), wi_local) * std::abs(wi_local.z);
+  const SampledSpectrum f = bsdf.eval(wo_local, wi_local) * std::abs(wi_local.z);
   if (f.is_black()) return SampledSpectrum(0.0f);
   if (tracer.occluded(spawn_origin(hit, ls->wi), ls->wi, ls->distance)) return SampledSpectrum(0.0f);
   const float light_pdf = choice->pmf * ls->pdf;
-  const float w = ls->delta ? 1.0f : power_heuristic(light_pdf, bsdf.pdf(frame.to_local(wo), wi_local));
+  const float w = ls->delta ? 1.0f : power_heuristic(light_pdf, bsdf.pdf(wo_local, wi_local));
   return f * ls->L * (w / light_pdf);
 }
 
@@ -172,7 +172,7 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
     const std::size_t material_index = std::min<std::size_t>(hit->material, ctx_.materials->size() - 1);
     const Material& material = (*ctx_.materials)[material_index];
     const Frame3f frame = Frame3f::from_normal_and_tangent(hit->ns, hit->tangent);
-    const Vec3f wo = -ray.direction;
+    const Vec3f wo = -ray.direction, wo_local = frame.to_local(wo);
     const Bsdf bsdf = material.bsdf(lambda, TransportMode::Radiance, regularized_roughness(min_bsdf_pdf));
     if (depth == 0) {
       record_first_hit(*hit, material_index, out);
@@ -185,14 +185,15 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
 
     Vertex here;
     here.light_ctx = light_context(*hit, wo, bsdf);
-    here.light_choice = ctx_.light_sampler->distribution(here.light_ctx);
-    L += beta * sample_direct(*hit, bsdf, frame, wo, here, sampler, lambda, tracer);
+    // A specular vertex samples no light, and light its ray reaches counts in full.
+    if (!bsdf.is_specular()) here.light_choice = ctx_.light_sampler->distribution(here.light_ctx);
+    L += beta * sample_direct(*hit, bsdf, frame, wo_local, here, sampler, lambda, tracer);
 
     // Continue the path by sampling the BSDF.
     const float uc = sampler.get_1d();
     const Sample2 ub = sampler.get_2d();
     const float u_rr = sampler.get_1d();
-    const auto bs = bsdf.sample(frame.to_local(wo), uc, ub.x, ub.y);
+    const auto bs = bsdf.sample(wo_local, uc, ub.x, ub.y);
     if (!bs || !(bs->pdf > 0) || bs->f.is_black()) break;
     const Vec3f wi = normalize(frame.to_world(bs->wi));
     if (!finite(wi)) break;

@@ -75,7 +75,7 @@ class PathIntegrator {
   float mis_weight(const Vertex& prev, std::uint32_t light, const Vec3f& wi) const;
   SampledSpectrum light_reached(const Ray& ray, float t_hit, const Vertex& prev, bool camera_ray,
                                 const SampledWavelengths& lambda, RadianceSample& out) const;
-  SampledSpectrum sample_direct(const SurfaceHit& hit, const Bsdf& bsdf, const Frame3f& frame, const Vec3f& wo,
+  SampledSpectrum sample_direct(const SurfaceHit& hit, const Bsdf& bsdf, const Frame3f& frame, const Vec3f& wo_local,
                                 const Vertex& here, SobolSampler& sampler, const SampledWavelengths& lambda,
                                 Tracer& tracer) const;
   void record_first_hit(const SurfaceHit& hit, std::size_t material, RadianceSample& out) const;

@@ -94,7 +94,6 @@ void TileScheduler::render_tile(const Tile& tile, std::vector<PixelState>& pixel
     }
   samples_done_ += samples;
   rays_ += counters.rays;
-  rejected_ += counters.rejected_samples;
   record(recorded);
   report(false);
 }

@@ -45,7 +45,7 @@ class TileScheduler {
   std::uint32_t max_spp_ = 1, min_spp_ = 1;
 
   double start_s_ = 0, last_report_s_ = -1;
-  std::atomic<std::uint64_t> samples_done_{0}, rays_{0}, rejected_{0};
+  std::atomic<std::uint64_t> samples_done_{0}, rays_{0};
   std::atomic<bool> stop_{false}, cancelled_{false};
   std::atomic<bool> reporting_{false};
 };

@@ -98,7 +98,7 @@ TEST(RenderLights, SphericalRectangleSolidAngleAndWarpAreExact) {
   for (const Vec3d p : {Vec3d{0, 0, 0}, Vec3d{4, -2, 1}, Vec3d{-1, 3, 9}, Vec3d{0, 0, 4.9}}) {
     const SphericalRectangle r(p, corner, ex, ey, 6, 2.5);
     EXPECT_NEAR(r.solid_angle(), solid_angle_by_quadrature(p, corner, ex, ey, 6, 2.5), 2e-4 * r.solid_angle() + 1e-7);
-    // Samples land on the rectangle, and u = 0 / 1 map to its edges.
+    // Samples land on the rectangle.
     Pcg32 rng(3);
     for (int i = 0; i < 200; ++i) {
       const Vec3d q = r.sample({rng.next_float(), rng.next_float()}) - corner;
