@@ -16,13 +16,13 @@ Command add_bench_command(CLI::App& root) {
   struct Options {
     std::string scene;
     std::vector<std::string> overrides;
-    int spp = 4;
+    int spp = 16;
     int width = 320, height = 200;
   };
   auto options = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand("bench", "Benchmark: traversal vs path-tracer rays/s, curves vs meshes, instancing");
   app->add_option("scene", options->scene, "Scene file (.toml)")->required();
-  app->add_option("--spp", options->spp, "Samples per pixel for each run (default 4)")->check(CLI::PositiveNumber);
+  app->add_option("--spp", options->spp, "Samples per pixel for each run (default 16; fewer measure fixed per-render costs more than tracing)")->check(CLI::PositiveNumber);
   app->add_option("--width", options->width, "Image width (default 320)")->check(CLI::Range(8, 8192));
   app->add_option("--height", options->height, "Image height (default 200)")->check(CLI::Range(8, 8192));
   add_set_option(*app, options->overrides);

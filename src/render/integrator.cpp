@@ -36,7 +36,7 @@ class PathIntegrator::Tracer {
  private:
   void count(const Vec3f& o, const Vec3f& d, float t_max, bool shadow) {
     ++counters_.rays;
-    if (counters_.record && counters_.record->size() < counters_.record_limit)
+    if (counters_.record && counters_.rays % counters_.record_stride == 0)
       counters_.record->push_back({o, d, t_max, shadow});
   }
   const IntegratorContext& ctx_;

@@ -28,6 +28,9 @@ struct RecordedRay {
 
 struct RayRecorder {
   std::size_t capacity = 0;
+  /// Every stride-th ray of a tile is kept, so that the rays kept are spread over the whole
+  /// render (not the first tiles' rays only) and keeping them costs the renderer little.
+  std::uint64_t stride = 1;
   std::mutex mutex;
   std::vector<RecordedRay> rays;
 };
@@ -50,7 +53,7 @@ struct TraceCounters {
   std::uint64_t rays = 0;
   std::uint64_t rejected_samples = 0;  // non-finite radiance dropped
   std::vector<RecordedRay>* record = nullptr;
-  std::size_t record_limit = 0;
+  std::uint64_t record_stride = 1;  // keep rays whose count is a multiple of this
 };
 
 class PathIntegrator {

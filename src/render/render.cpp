@@ -115,6 +115,11 @@ BenchmarkStats benchmark_render(const SceneDescription& scene, const BenchmarkOp
   BenchmarkStats stats;
   RayRecorder recorder;
   recorder.capacity = options.max_recorded_rays;
+  // Keep about `capacity` rays spread over the whole render: a path takes a few rays per
+  // sample (6 is generous, so the budget is rarely reached before the last tiles).
+  const double expected_rays = 6.0 * double(scene.settings.width) * double(scene.settings.height) *
+                               double(std::max(scene.settings.samples_per_pixel, 1));
+  recorder.stride = std::max<std::uint64_t>(1, std::uint64_t(expected_rays / double(std::max<std::size_t>(recorder.capacity, 1))));
   const RenderOutput out = render_impl(scene, {}, options.instancing, &recorder, &stats.build);
   stats.render = out.stats;
   stats.path_tracer_rays_per_s = out.stats.time_s > 0 ? double(out.stats.rays) / out.stats.time_s : 0;

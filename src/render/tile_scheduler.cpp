@@ -87,7 +87,7 @@ void TileScheduler::render_tile(const Tile& tile, std::vector<PixelSums>& pixels
   std::vector<RecordedRay> recorded;
   if (recorder_) {
     counters.record = &recorded;
-    counters.record_limit = 4096;
+    counters.record_stride = std::max<std::uint64_t>(1, recorder_->stride);
   }
   std::uint64_t samples = 0;
   for (int y = tile.y0; y < tile.y1 && !should_stop(); ++y)
