@@ -33,11 +33,13 @@ Command add_bench_command(CLI::App& root) {
               const char* name;
               bool meshes;
               render::Instancing instancing;
+              bool chords = true;  // round wires traced as chords, or as Embree's cubic B-splines
             };
             using render::Instancing;
             const Variant variants[] = {{"curves, automatic", false, Instancing::Automatic},
                                         {"curves, instanced", false, Instancing::Instanced},
                                         {"curves, flattened", false, Instancing::Flattened},
+                                        {"B-splines, automatic", false, Instancing::Automatic, false},
                                         {"meshes, instanced", true, Instancing::Instanced},
                                         {"meshes, flattened", true, Instancing::Flattened}};
             std::printf("%-20s %10s %12s %14s %14s %8s %12s\n", "geometry", "build s", "embree MiB", "trace Mray/s",
@@ -50,6 +52,7 @@ Command add_bench_command(CLI::App& root) {
               description.settings.min_samples = options->spp;
               description.settings.noise_threshold = 0;
               description.settings.curves_as_meshes = v.meshes;
+              description.settings.curves_as_chords = v.chords;
               assembly::AssembleOptions assemble;
               assemble.curves_as_meshes = v.meshes;
               assembly::assemble_geometry(loaded.cables, loaded.scene, description, assemble);

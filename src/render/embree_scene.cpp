@@ -20,6 +20,21 @@ using geometry::bspline_segment_count;
 using geometry::evaluate_bspline;
 using CurvePoint = geometry::BSplinePoint<float>;  // evaluated in float, as Embree does
 
+/// Chords per B-spline segment for a wire traced as chords (EmbreeScene::Options).
+std::uint32_t chords_per_segment(const std::vector<std::array<float, 4>>& cps) {
+  float radius = 0;
+  for (const auto& cp : cps) radius = std::max(radius, cp[3]);
+  return geometry::bspline_chords_per_segment(cps, EmbreeScene::kChordTolerance * 2 * double(radius));
+}
+
+/// The B-spline point a hit (primitive prim at u) of a curve part stands for: with
+/// `chords` per segment, chord k spans u in [k mod n, k mod n + 1] / n of segment k / n.
+CurvePoint spline_point(const std::array<float, 4>* cps, std::uint32_t first_segment, std::uint32_t chords,
+                        std::uint32_t prim, float u) {
+  if (chords == 0) return evaluate_bspline(cps, first_segment + prim, u);
+  return evaluate_bspline(cps, first_segment + prim / chords, (float(prim % chords) + u) / float(chords));
+}
+
 constexpr std::uint32_t kInvalid = RTC_INVALID_GEOMETRY_ID;
 
 void check_device(RTCDevice device, const char* what) {
@@ -294,7 +309,9 @@ std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const
     std::int64_t segments = 0;
     bool meshes = false;
     for (const ShapeDesc& shape : scene.prototypes[p].shapes) {
-      if (shape.curve) segments += std::int64_t(bspline_segment_count(shape.curve->control_points));
+      if (shape.curve)
+        segments += std::int64_t(bspline_segment_count(shape.curve->control_points)) *
+                    (options_.curves_as_chords ? chords_per_segment(shape.curve->control_points) : 1);
       meshes |= shape.mesh.has_value();
     }
     const std::int64_t bytes = segments * uses[p] * kBytesPerCurveSegment;
@@ -480,6 +497,41 @@ SegmentRun unclipped_segments(const std::vector<std::array<float, 4>>& cps, std:
 
 }  // namespace
 
+RTCGeometry EmbreeScene::attach_bspline(const std::vector<std::array<float, 4>>& cps, std::uint32_t first,
+                                        std::uint32_t count) {
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE);
+  // The parts of a wire share its control points (they outlive the scene, as info.curve
+  // assumes): one copy, not one per part.
+  rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, cps.data(), 0, 4 * sizeof(float),
+                             cps.size());
+  auto* idx = static_cast<std::uint32_t*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), count));
+  for (std::uint32_t i = 0; i < count; ++i) idx[i] = first + i;
+  return g;
+}
+
+RTCGeometry EmbreeScene::attach_chords(const std::vector<std::array<float, 4>>& cps, std::uint32_t first,
+                                       std::uint32_t count, std::uint32_t chords) {
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_ROUND_LINEAR_CURVE);
+  const std::uint32_t n = count * chords;
+  auto* vertices = static_cast<std::array<float, 4>*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), n + 1));
+  for (std::uint32_t k = 0; k <= n; ++k) {
+    const CurvePoint p = k < n ? spline_point(cps.data(), first, chords, k, 0.0f)
+                               : spline_point(cps.data(), first, chords, n - 1, 1.0f);
+    vertices[k] = {p.position.x, p.position.y, p.position.z, p.radius};
+  }
+  auto* idx = static_cast<std::uint32_t*>(
+      rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), n));
+  // Each chord joins its neighbours (no sphere inside the wire where two meet).
+  auto* flags = static_cast<std::uint8_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_FLAGS, 0, RTC_FORMAT_UCHAR, 1, n));
+  for (std::uint32_t k = 0; k < n; ++k) {
+    idx[k] = k;
+    flags[k] = std::uint8_t((k > 0 ? RTC_CURVE_FLAG_NEIGHBOR_LEFT : 0) | (k + 1 < n ? RTC_CURVE_FLAG_NEIGHBOR_RIGHT : 0));
+  }
+  return g;
+}
+
 void EmbreeScene::attach_curve(RTCScene scene, const std::vector<std::array<float, 4>>& cps,
                                const geometry::CutPlane& cable_begin, const geometry::CutPlane& cable_end,
                                const RigidTransform& space, std::vector<GeomInfo>& infos, GeomInfo info) {
@@ -492,22 +544,17 @@ void EmbreeScene::attach_curve(RTCScene scene, const std::vector<std::array<floa
   const geometry::CutPlane begin{space.point(cable_begin.point), space.vector(cable_begin.normal)};
   const geometry::CutPlane end{space.point(cable_end.point), space.vector(cable_end.normal)};
   const SegmentRun interior = unclipped_segments(cps, nseg, begin, end);
+  const std::uint32_t chords = options_.curves_as_chords ? chords_per_segment(cps) : 0;
   // Cross-sections of a straight cable: every part may test both (they are parallel).
   const bool both = interior.begin == interior.end || (cable_begin.axial() && cable_end.axial());
   const auto attach = [&](std::uint32_t first, std::uint32_t count, bool clip_begin, bool clip_end) {
     if (count == 0) return;
-    RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_ROUND_BSPLINE_CURVE);
-    // The parts of a wire share its control points (they outlive the scene, as info.curve
-    // assumes): one copy, not one per part.
-    rtcSetSharedGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, cps.data(), 0, 4 * sizeof(float),
-                               cps.size());
-    auto* idx = static_cast<std::uint32_t*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT, sizeof(std::uint32_t), count));
-    for (std::uint32_t i = 0; i < count; ++i) idx[i] = first + i;
+    RTCGeometry g = chords > 0 ? attach_chords(cps, first, count, chords) : attach_bspline(cps, first, count);
     if (clip_begin || clip_end) {
       CurveClip& clip = clips_.emplace_back();
       clip.control_points = cps.data();
       clip.first_segment = first;
+      clip.chords = chords;
       clip.clip_begin = clip_begin;
       clip.clip_end = clip_end;
       clip.begin_point = to_f(begin.point);
@@ -521,10 +568,11 @@ void EmbreeScene::attach_curve(RTCScene scene, const std::vector<std::array<floa
     rtcCommitGeometry(g);
     const std::uint32_t id = rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
-    primitives_ += count;
+    primitives_ += count * std::max(chords, 1u);
     GeomInfo part = info;
     part.curve = &cps;
     part.first_segment = first;
+    part.chords = chords;
     if (infos.size() <= id) infos.resize(id + 1);
     infos[id] = part;
   };
@@ -547,7 +595,7 @@ void curve_clip_filter(const RTCFilterFunctionNArguments* args) {
     const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
     const Vec3f ng{RTCHitN_Ng_x(args->hit, args->N, i), RTCHitN_Ng_y(args->hit, args->N, i),
                    RTCHitN_Ng_z(args->hit, args->N, i)};
-    const CurvePoint c = evaluate_bspline(clip->control_points, clip->first_segment + prim, u);
+    const CurvePoint c = spline_point(clip->control_points, clip->first_segment, clip->chords, prim, u);
     const float len = length(ng);
     const Vec3f p = len > 0 ? c.position + ng * (c.radius / len) : c.position;
     if (clip->clip_begin && !(dot(p - clip->begin_point, clip->begin_normal) >= 0)) args->valid[i] = 0;
@@ -608,8 +656,16 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, float t_max) co
   Vec3d ns = ng;
   Vec3d tangent = cable_to_world_[has_instance ? scene_.instances[instance].cable : 0].c2;
   if (info->kind == Kind::Curve) {
-    const CurvePoint c = evaluate_bspline(info->curve->data(), info->first_segment + rh.hit.primID, rh.hit.u);
+    const CurvePoint c = spline_point(info->curve->data(), info->first_segment, info->chords, rh.hit.primID, rh.hit.u);
     tangent = xf->vector(Vec3d(c.derivative));
+    // A chord's own normal turns at every joint: shade with the B-spline's, the normal
+    // of the tube at the hit (ng stays the traced surface's, for ray offsets).
+    if (info->chords > 0) {
+      const Vec3d axis = normalize(Vec3d(c.derivative));
+      Vec3d radial = xf->inverse_point(Vec3d(hit.p)) - Vec3d(c.position);
+      radial = radial - axis * dot(radial, axis);
+      if (length_squared(radial) > 0) ns = xf->vector(normalize(radial));
+    }
   } else if (info->mesh && info->mesh->normals.size() == info->mesh->positions.size()) {
     const geometry::TriangleMesh& mesh = *info->mesh;
     const auto& tri = mesh.triangles[rh.hit.primID];

@@ -72,7 +72,15 @@ class EmbreeScene {
   struct Options {
     Instancing instancing = Instancing::Automatic;
     bool curves_as_meshes = false;
+    /// Round wires as Embree round linear curves: chords through the wire's B-spline, as
+    /// many per segment as keep them within kChordTolerance of it (bspline.h), with
+    /// shading normals and tangents from the B-spline itself. Embree intersects a cone
+    /// in closed form where a cubic curve takes an iterative search: on the bench rope
+    /// 1.25x the traversal rays/s for 2.5 against 1.9 MiB.
+    bool curves_as_chords = true;
   };
+  /// Chord error allowed, relative to the wire's diameter (the curve fit's own tolerance).
+  static constexpr double kChordTolerance = 1e-3;
   static constexpr std::int64_t kFlattenBudgetBytes = std::int64_t(512) << 20;
   /// Embree's memory per flattened curve segment (BVH and vertices; an estimate).
   static constexpr std::int64_t kBytesPerCurveSegment = 160;
@@ -96,6 +104,7 @@ class EmbreeScene {
   struct CurveClip {
     const std::array<float, 4>* control_points = nullptr;
     std::uint32_t first_segment = 0;  // segment of the geometry's primitive 0
+    std::uint32_t chords = 0;         // chords per segment; 0 = Embree's cubic B-spline
     bool clip_begin = true, clip_end = true;
     Vec3f begin_point{0, 0, 0}, begin_normal{0, 0, 1};
     Vec3f end_point{0, 0, 0}, end_normal{0, 0, 1};
@@ -110,6 +119,7 @@ class EmbreeScene {
     const geometry::TriangleMesh* mesh = nullptr;          // normals for interpolation
     const std::vector<std::array<float, 4>>* curve = nullptr;  // control points
     std::uint32_t first_segment = 0;  // curves: segment of primitive 0 (a wire is split in parts)
+    std::uint32_t chords = 0;         // curves: chords per segment (0: traced as the B-spline)
     std::uint32_t material = 0;   // World only
     bool backdrop = false;        // World only
   };
@@ -121,6 +131,9 @@ class EmbreeScene {
   RTCScene build_prototype(const PrototypeDesc& prototype, const RigidTransform* to_world, std::uint32_t instance,
                            RTCScene target, std::vector<GeomInfo>& infos);
   void attach_mesh(RTCScene scene, const geometry::TriangleMesh& mesh, std::vector<GeomInfo>& infos, GeomInfo info);
+  RTCGeometry attach_bspline(const std::vector<std::array<float, 4>>& cps, std::uint32_t first, std::uint32_t count);
+  RTCGeometry attach_chords(const std::vector<std::array<float, 4>>& cps, std::uint32_t first, std::uint32_t count,
+                            std::uint32_t chords);
   void attach_curve(RTCScene scene, const std::vector<std::array<float, 4>>& cps, const geometry::CutPlane& begin,
                     const geometry::CutPlane& end, const RigidTransform& space, std::vector<GeomInfo>& infos,
                     GeomInfo info);

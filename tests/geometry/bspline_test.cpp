@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace helix::geometry {
 namespace {
@@ -90,6 +92,54 @@ TEST(BSplineBasis, SegmentEvaluationReproducesAStraightLine) {
       EXPECT_NEAR(f.position.y, 2.0 * k, 1e-5);
     }
   }
+}
+
+/// Control points on a helix of radius 3 and pitch 10 (a wire of radius 0.5), 12 per turn.
+std::vector<std::array<float, 4>> helix_control_points() {
+  std::vector<std::array<float, 4>> cps;
+  for (int i = 0; i < 40; ++i) {
+    const double t = i * (2 * M_PI / 12);
+    cps.push_back({float(3 * std::cos(t)), float(3 * std::sin(t)), float(10 * t / (2 * M_PI)), 0.5f});
+  }
+  return cps;
+}
+
+/// Largest distance from the curve (sampled densely) to the chord through its points at
+/// u = j / chords of each segment.
+double chord_deviation(const std::vector<std::array<float, 4>>& cps, std::uint32_t chords) {
+  double worst = 0;
+  for (std::size_t s = 0; s < bspline_segment_count(cps); ++s)
+    for (std::uint32_t j = 0; j < chords; ++j) {
+      const Vec3d a = evaluate_bspline<double>(cps.data(), s, double(j) / chords).position;
+      const Vec3d b = evaluate_bspline<double>(cps.data(), s, double(j + 1) / chords).position;
+      for (int k = 1; k < 16; ++k) {
+        const Vec3d p = evaluate_bspline<double>(cps.data(), s, (j + k / 16.0) / chords).position;
+        const Vec3d ab = b - a;
+        const double t = std::clamp(dot(p - a, ab) / dot(ab, ab), 0.0, 1.0);
+        worst = std::max(worst, length(p - (a + ab * t)));
+      }
+    }
+  return worst;
+}
+
+TEST(BSplineChords, StayWithinTheToleranceAndScaleAsItsSquareRoot) {
+  const auto cps = helix_control_points();
+  for (double tolerance : {1e-2, 1e-3, 1e-4}) {
+    const std::uint32_t chords = bspline_chords_per_segment(cps, tolerance);
+    EXPECT_LE(chord_deviation(cps, chords), tolerance) << tolerance;
+    // The bound is tight on a helix (its curvature is uniform): one chord fewer is out.
+    if (chords > 1) {
+      EXPECT_GT(chord_deviation(cps, chords - 1), 0.5 * tolerance) << tolerance;
+    }
+    // A quarter of the tolerance takes twice the chords (error ~ 1 / chords^2).
+    const std::uint32_t finer = bspline_chords_per_segment(cps, tolerance / 4);
+    EXPECT_GE(finer + 1, 2 * chords) << tolerance;
+    EXPECT_LE(finer, 2 * chords) << tolerance;
+  }
+  // A straight wire needs one chord per segment.
+  std::vector<std::array<float, 4>> straight;
+  for (int i = 0; i < 6; ++i) straight.push_back({0, 0, float(i), 0.5f});
+  EXPECT_EQ(bspline_chords_per_segment(straight, 1e-6), 1u);
 }
 
 }  // namespace

@@ -123,6 +123,32 @@ TEST(RenderScene, CurvedWireShadesTheSegmentThatWasHit) {
   }
 }
 
+TEST(RenderScene, ChordsTraceTheBSplineWithinTheirToleranceAndShadeItsNormal) {
+  // A strongly bent wire (x = a z^2, radius 1) traced as chords and as Embree's cubic
+  // B-spline: the same hits to within the chord tolerance, the same normals.
+  constexpr double a = 0.08;
+  SceneDescription s = one_wire();
+  geometry::RoundBSpline& c = *s.prototypes[0].shapes[0].curve;
+  for (auto& cp : c.control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
+  EmbreeScene::Options as_bspline;
+  as_bspline.curves_as_chords = false;
+  const EmbreeScene chords(s, {}, {}), bspline(s, {}, as_bspline);
+  ASSERT_GT(chords.primitive_count(), bspline.primitive_count());  // really traced as chords
+  const float tolerance = float(EmbreeScene::kChordTolerance * 2.0);  // of the diameter
+  for (float z = 0.4f; z < 9.6f; z += 0.29f)
+    for (float offset : {-0.6f, -0.2f, 0.0f, 0.35f, 0.7f}) {
+      const Ray r = ray({float(a) * z * z + offset, 5, z}, {0, -1, 0});
+      const auto h = chords.intersect(r), ref = bspline.intersect(r);
+      ASSERT_TRUE(h && ref) << "z " << z << " offset " << offset;
+      // The surface within the tolerance along the normal, so along the ray within
+      // tolerance / cos (the offset is at most 0.7 of the radius).
+      EXPECT_NEAR(h->t, ref->t, 1.5f * tolerance / 0.71f) << "z " << z << " offset " << offset;
+      // Shading normal and tangent from the B-spline, not from the chord's facets.
+      EXPECT_GT(dot(h->ns, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
+      EXPECT_GT(std::abs(dot(h->tangent, ref->tangent)), 1 - 1e-5f) << "z " << z;
+    }
+}
+
 // Rays leaving a surface (offset origin, direction in the outer hemisphere) must not
 // hit the same convex surface again.
 TEST(RenderScene, NoSelfIntersectionAfterOffset) {

@@ -7,6 +7,7 @@
 // Segment i uses control points i..i+3; at a knot (u = 0) the weights are 1/6, 4/6,
 // 1/6, which is what makes a curve through given knots a tridiagonal system.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -59,6 +60,29 @@ BSplinePoint<T> evaluate_bspline(const std::array<float, 4>* control_points, std
     p.derivative += x * d[i];
   }
   return p;
+}
+
+/// Chords per segment that keep a polyline through the curve at u = j / n within
+/// `tolerance` of it: a chord over du deviates at most du^2 / 8 max|P''|, and P'' of a
+/// segment is linear in u, so its largest magnitude is at an end, |P0 - 2P1 + P2| or
+/// |P1 - 2P2 + P3|. One count for the whole curve (its largest), so that chord k is
+/// segment k / n.
+inline std::uint32_t bspline_chords_per_segment(const std::vector<std::array<float, 4>>& control_points,
+                                                double tolerance) {
+  double max_second = 0;
+  for (std::size_t i = 0; i + 2 < control_points.size(); ++i) {
+    const auto& a = control_points[i];
+    const auto& b = control_points[i + 1];
+    const auto& c = control_points[i + 2];
+    double s = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double d = double(a[k]) - 2 * double(b[k]) + double(c[k]);
+      s += d * d;
+    }
+    max_second = s > max_second ? s : max_second;
+  }
+  const double chords = tolerance > 0 ? std::ceil(std::sqrt(std::sqrt(max_second) / (8 * tolerance))) : 1;
+  return chords < 1 ? 1u : chords > 64 ? 64u : static_cast<std::uint32_t>(chords);
 }
 
 /// Segments of a uniform cubic B-spline with these control points (count - 3).

@@ -189,6 +189,7 @@ struct RenderSettings {
   float filter_radius = 1.5f;  // pixels
   int threads = 0;             // 0 = all cores
   bool curves_as_meshes = false;  // render round wires as tessellated meshes (benchmarks)
+  bool curves_as_chords = true;   // trace round-wire B-splines as round linear chords (faster; see EmbreeScene)
 };
 
 struct SceneDescription {
