@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <httplib.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +22,10 @@ struct ViewServer::Impl {
   RenderLoop loop;
   httplib::Server http;
   std::unique_ptr<Api> api;
+  // stop() may come before run() has begun to listen (another thread, a loaded machine):
+  // httplib's stop() does nothing then and the listen that follows never returns. So
+  // run() does not listen once a stop was asked, and stop() waits for a listen begun.
+  std::atomic<bool> stopping{false}, entered_run{false}, left_run{false};
 
   explicit Impl(const ViewOptions& o) : host(o.host), session(o.scene, o.overrides) {}
 };
@@ -50,11 +55,21 @@ std::string ViewServer::url() const {
   return fmt::format("http://{}:{}/?token={}", host, impl_->port, impl_->token);
 }
 
-void ViewServer::run() { impl_->http.listen_after_bind(); }
+void ViewServer::run() {
+  Impl& s = *impl_;
+  s.entered_run = true;
+  if (!s.stopping) s.http.listen_after_bind();
+  s.left_run = true;
+}
 
 void ViewServer::stop() {
-  impl_->loop.stop();  // first: wakes the long polls, so that the server's threads can finish
-  impl_->http.stop();
+  Impl& s = *impl_;
+  s.stopping = true;
+  s.loop.stop();  // first: wakes the long polls, so that the server's threads can finish
+  // A run() that saw no stop is listening, or about to: wait until httplib can stop it.
+  if (s.entered_run)
+    while (!s.http.is_running() && !s.left_run) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  s.http.stop();
 }
 
 int run_view(const ViewOptions& options, bool open_browser, const std::atomic<bool>* stop) {
