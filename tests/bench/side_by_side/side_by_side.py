@@ -368,7 +368,8 @@ def main(argv=None):
     helix_scene = out / "helix" / "scene.toml"
     helix_scene.write_text(helix_scene_text(BENCH, CABLE_FILE, args.width, args.height))
     wires_path = out / "helix" / "wires.json"
-    run([str(helix_exe), "export", str(helix_scene), "-o", str(wires_path)], "helix export")
+    # Cable frame: cycles_scene() places the wires itself (export defaults to world space).
+    run([str(helix_exe), "export", str(helix_scene), "--frame", "cable", "-o", str(wires_path)], "helix export")
     wires = json.loads(wires_path.read_text())
     cy_scene, floor_z = cycles_scene(BENCH, wires, CABLE_FILE, args.width, args.height)
     cy_path = out / "cycles" / "scene.json"
@@ -473,6 +474,12 @@ def main(argv=None):
             f"{k} {means['Helix'][k] / means['Cycles'][k]:.3f}" for k in ("all", "rope", "floor")))
         write_preview([refs["Helix"], refs["Cycles"]], out / "references.png")
         print(f"references side by side (Helix | Cycles, sRGB): {out / 'references.png'}")
+        # The two scenes are built separately: if they do not match, the ratios above
+        # compare different images (a wrong frame once turned Cycles' rope by 90 degrees).
+        off = {k: means["Helix"][k] / means["Cycles"][k] for k in ("rope", "floor")}
+        if any(not 0.9 <= r <= 1.1 for r in off.values()):
+            print("WARNING: the references differ by more than 10% in mean brightness: the two scenes do not "
+                  "match and the efficiency ratios are not comparable; look at references.png")
     else:
         write_preview([refs["Helix"]], out / "references.png")
 
