@@ -76,7 +76,8 @@ class EmbreeScene {
     /// many per segment as keep them within kChordTolerance of it (bspline.h), with
     /// shading normals and tangents from the B-spline itself. Embree intersects a cone
     /// in closed form where a cubic curve takes an iterative search: on the bench rope
-    /// 1.25x the traversal rays/s for 2.5 against 1.9 MiB.
+    /// 9% less render time at equal error, for 3.7 against 1.9 MiB (7-11 chords per
+    /// segment); on the catalog scenes within +-3% either way (helix bench shows both).
     bool curves_as_chords = true;
   };
   /// Chord error allowed, relative to the wire's diameter (the curve fit's own tolerance).
