@@ -83,7 +83,9 @@ class EmbreeScene {
   /// Chord error allowed, relative to the wire's diameter (the curve fit's own tolerance).
   static constexpr double kChordTolerance = 1e-3;
   static constexpr std::int64_t kFlattenBudgetBytes = std::int64_t(512) << 20;
-  /// Embree's memory per flattened curve segment (BVH and vertices; an estimate).
+  /// Embree's memory per flattened curve segment (BVH and vertices; an estimate). A chord
+  /// counts as one segment: measured about 110 B each on the bench rope, so the budget errs
+  /// towards instancing.
   static constexpr std::int64_t kBytesPerCurveSegment = 160;
 
   EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> world_meshes, const Options& options);

@@ -22,18 +22,8 @@ std::shared_ptr<const geometry::CablePath> coil() {
 }
 
 SceneDescription coiled_wire(bool curves_as_meshes) {
-  SceneDescription s;
-  s.materials.push_back(test::white_diffuse());
-  PrototypeDesc p;
-  ShapeDesc shape;
-  shape.curve = geometry::fit_round_bspline(geometry::Centerline({}, coil()), 1.0, kBegin, kEnd, 1e-3);
-  p.shapes.push_back(shape);
-  s.prototypes.push_back(p);
-  s.instances.push_back({});
-  s.placements.at(0).axis = {0, 0, 1};  // cable space = world space
-  s.placements.at(0).up = {0, 1, 0};
-  s.settings.curves_as_meshes = curves_as_meshes;
-  return s;
+  return test::one_curve_scene(
+      geometry::fit_round_bspline(geometry::Centerline({}, coil()), 1.0, kBegin, kEnd, 1e-3), curves_as_meshes);
 }
 
 Ray ray(const Vec3d& o, const Vec3d& d) { return {Vec3f(o), Vec3f(normalize(d))}; }

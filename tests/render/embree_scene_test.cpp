@@ -14,18 +14,7 @@ namespace helix::render {
 namespace {
 
 SceneDescription one_wire(bool curves_as_meshes = false) {
-  SceneDescription s;
-  s.materials.push_back(test::white_diffuse());
-  PrototypeDesc p;
-  ShapeDesc shape;
-  shape.curve = test::straight_wire(0, 10, 1.0);
-  p.shapes.push_back(shape);
-  s.prototypes.push_back(p);
-  s.instances.push_back({});
-  s.placements.at(0).axis = {0, 0, 1};  // cable space = world space
-  s.placements.at(0).up = {0, 1, 0};
-  s.settings.curves_as_meshes = curves_as_meshes;
-  return s;
+  return test::one_curve_scene(test::straight_wire(0, 10, 1.0), curves_as_meshes);
 }
 
 Ray ray(Vec3f o, Vec3f d) { return {o, normalize(d)}; }

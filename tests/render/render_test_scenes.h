@@ -1,6 +1,7 @@
 #pragma once
 // Small scenes shared by the render tests.
 #include <cmath>
+#include <utility>
 
 #include "helix/core/math.h"
 #include "helix/render/description.h"
@@ -51,6 +52,22 @@ inline MaterialDesc white_diffuse() {
 
 /// A tiny scene: `wires` straight wires (curves) around the axis as instances of one
 /// prototype, a sphere mesh prototype, a white material, uniform environment.
+/// One white wire and nothing else, cable space = world space (axis +z, up +y).
+inline SceneDescription one_curve_scene(geometry::RoundBSpline curve, bool curves_as_meshes = false) {
+  SceneDescription s;
+  s.materials.push_back(white_diffuse());
+  PrototypeDesc p;
+  ShapeDesc shape;
+  shape.curve = std::move(curve);
+  p.shapes.push_back(shape);
+  s.prototypes.push_back(p);
+  s.instances.push_back({});
+  s.placements.at(0).axis = {0, 0, 1};
+  s.placements.at(0).up = {0, 1, 0};
+  s.settings.curves_as_meshes = curves_as_meshes;
+  return s;
+}
+
 inline SceneDescription small_scene(int size = 32, int spp = 4) {
   SceneDescription s;
   s.materials.push_back(white_diffuse());
