@@ -34,9 +34,11 @@ Command add_bench_command(CLI::App& root) {
               bool meshes;
               render::Instancing instancing;
               bool chords = true;  // round wires traced as chords, or as Embree's cubic B-splines
+              bool tubes = false;  // the chords as triangle tubes
             };
             using render::Instancing;
-            const Variant variants[] = {{"curves, automatic", false, Instancing::Automatic},
+            const Variant variants[] = {{"tubes, automatic", false, Instancing::Automatic, true, true},
+                                        {"curves, automatic", false, Instancing::Automatic},
                                         {"curves, instanced", false, Instancing::Instanced},
                                         {"curves, flattened", false, Instancing::Flattened},
                                         {"B-splines, automatic", false, Instancing::Automatic, false},
@@ -53,6 +55,7 @@ Command add_bench_command(CLI::App& root) {
               description.settings.noise_threshold = 0;
               description.settings.curves_as_meshes = v.meshes;
               description.settings.curves_as_chords = v.chords;
+              description.settings.curves_as_tubes = v.tubes;
               assembly::AssembleOptions assemble;
               assemble.curves_as_meshes = v.meshes;
               assembly::assemble_geometry(loaded.cables, loaded.scene, description, assemble);

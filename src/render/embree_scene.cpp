@@ -35,6 +35,16 @@ CurvePoint spline_point(const std::array<float, 4>* cps, std::uint32_t first_seg
   return evaluate_bspline(cps, first_segment + prim / chords, (float(prim % chords) + u) / float(chords));
 }
 
+/// Where on its chord a tube facet's hit lies: facet j of chord k is quad k sides + j,
+/// from ring k to ring k + 1, which Embree parametrizes with v along the chord.
+struct ChordHit {
+  std::uint32_t chord;
+  float u;
+};
+ChordHit tube_chord_hit(std::uint32_t prim, float v, std::uint32_t sides) {
+  return {prim / sides, std::clamp(v, 0.0f, 1.0f)};
+}
+
 constexpr std::uint32_t kInvalid = RTC_INVALID_GEOMETRY_ID;
 
 void check_device(RTCDevice device, const char* what) {
@@ -289,7 +299,6 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> w
   if (!device_) throw std::runtime_error("Embree: cannot create a device");
   rtcSetDeviceMemoryMonitorFunction(device_, &EmbreeScene::memory_monitor, this);
   top_ = rtcNewScene(device_);
-  rtcSetSceneBuildQuality(top_, RTC_BUILD_QUALITY_HIGH);
   try {
     build(scene);
   } catch (...) {
@@ -297,6 +306,29 @@ EmbreeScene::EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> w
     throw;
   }
   build_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::uint32_t EmbreeScene::tube_sides() {
+  return std::uint32_t(std::ceil(kPi / std::acos(1 - 2 * kTubeTolerance)));
+}
+
+bool EmbreeScene::tubes_fit(const SceneDescription& scene) const {
+  std::vector<std::int64_t> uses(scene.prototypes.size(), 0);
+  for (const InstanceDesc& inst : scene.instances) ++uses[inst.prototype];
+  std::int64_t quads = 0;
+  for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
+    std::int64_t chords = 0;
+    bool meshes = false;
+    for (const ShapeDesc& shape : scene.prototypes[p].shapes) {
+      if (shape.curve)
+        chords += std::int64_t(bspline_segment_count(shape.curve->control_points)) *
+                  chords_per_segment(shape.curve->control_points);
+      meshes |= shape.mesh.has_value();
+    }
+    // Prototypes with meshes stay instanced (flatten_plan): their tubes are built once.
+    quads += chords * (meshes ? 1 : uses[p]) * tube_sides();
+  }
+  return quads * kBytesPerTubeQuad <= kFlattenBudgetBytes;
 }
 
 std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const {
@@ -314,7 +346,8 @@ std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const
                     (options_.curves_as_chords ? chords_per_segment(shape.curve->control_points) : 1);
       meshes |= shape.mesh.has_value();
     }
-    const std::int64_t bytes = segments * uses[p] * kBytesPerCurveSegment;
+    const std::int64_t per_segment = tubes_ ? tube_sides() * kBytesPerTubeQuad : kBytesPerCurveSegment;
+    const std::int64_t bytes = segments * uses[p] * per_segment;
     if (segments > 0 && !meshes && bytes <= budget) {
       flatten[p] = true;
       budget -= bytes;
@@ -324,6 +357,10 @@ std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const
 }
 
 void EmbreeScene::build(const SceneDescription& scene) {
+  tubes_ = options_.curves_as_tubes && options_.curves_as_chords && !options_.curves_as_meshes && tubes_fit(scene);
+  // Curves gain from spatial splits (HIGH); for tubes, HIGH took 3x the build time and
+  // 1.3x the memory for no measurable speed (bench rope).
+  rtcSetSceneBuildQuality(top_, tubes_ ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
   const std::vector<bool> flatten = flatten_plan(scene);
   prototype_geoms_.resize(scene.prototypes.size());
   prototype_scenes_.assign(scene.prototypes.size(), nullptr);
@@ -332,7 +369,7 @@ void EmbreeScene::build(const SceneDescription& scene) {
     RTCScene sub = rtcNewScene(device_);
     // Static geometry traced millions of times: spend more on the build (SAH with
     // spatial splits for the curves).
-    rtcSetSceneBuildQuality(sub, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneBuildQuality(sub, tubes_ ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
     build_prototype(scene.prototypes[p], nullptr, 0, sub, prototype_geoms_[p]);
     rtcCommitScene(sub);
     prototype_scenes_[p] = sub;
@@ -532,6 +569,39 @@ RTCGeometry EmbreeScene::attach_chords(const std::vector<std::array<float, 4>>& 
   return g;
 }
 
+RTCGeometry EmbreeScene::attach_tube(const std::vector<std::array<float, 4>>& cps, std::uint32_t first,
+                                     std::uint32_t count, std::uint32_t chords) {
+  RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_QUAD);
+  const std::uint32_t n = count * chords, sides = tube_sides();
+  // Rings at the chords' ends, in a frame carried along the wire by parallel transport
+  // (no twist, so each facet stays nearly planar); the vertices lie on the exact tube.
+  auto* vertices = static_cast<std::array<float, 3>*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), std::size_t(n + 1) * sides));
+  Vec3f normal{0, 0, 0};
+  for (std::uint32_t k = 0; k <= n; ++k) {
+    const CurvePoint c = k < n ? spline_point(cps.data(), first, chords, k, 0.0f)
+                               : spline_point(cps.data(), first, chords, n - 1, 1.0f);
+    const Vec3f t = normalize(c.derivative);
+    normal = k == 0 ? Vec3f(Frame3f::from_normal(t).s) : normalize(normal - t * dot(normal, t));
+    const Vec3f binormal = cross(t, normal);
+    for (std::uint32_t j = 0; j < sides; ++j) {
+      const float phi = float(kTwoPi) * float(j) / float(sides);
+      const Vec3f v = c.position + (normal * std::cos(phi) + binormal * std::sin(phi)) * c.radius;
+      vertices[std::size_t(k) * sides + j] = {v.x, v.y, v.z};
+    }
+  }
+  // Quad (ring k: j, j + 1; ring k + 1: j + 1, j): Embree's hit (u, v) is (0, 0) at the
+  // first vertex, (1, 0) at the second, (0, 1) at the fourth, so v runs along the chord.
+  auto* quads = static_cast<std::array<std::uint32_t, 4>*>(rtcSetNewGeometryBuffer(
+      g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT4, 4 * sizeof(std::uint32_t), std::size_t(n) * sides));
+  for (std::uint32_t k = 0; k < n; ++k)
+    for (std::uint32_t j = 0; j < sides; ++j) {
+      const std::uint32_t a = k * sides + j, b = k * sides + (j + 1) % sides;
+      quads[std::size_t(k) * sides + j] = {a, b, b + sides, a + sides};
+    }
+  return g;
+}
+
 void EmbreeScene::attach_curve(RTCScene scene, const std::vector<std::array<float, 4>>& cps,
                                const geometry::CutPlane& cable_begin, const geometry::CutPlane& cable_end,
                                const RigidTransform& space, std::vector<GeomInfo>& infos, GeomInfo info) {
@@ -549,12 +619,16 @@ void EmbreeScene::attach_curve(RTCScene scene, const std::vector<std::array<floa
   const bool both = interior.begin == interior.end || (cable_begin.axial() && cable_end.axial());
   const auto attach = [&](std::uint32_t first, std::uint32_t count, bool clip_begin, bool clip_end) {
     if (count == 0) return;
-    RTCGeometry g = chords > 0 ? attach_chords(cps, first, count, chords) : attach_bspline(cps, first, count);
+    const std::uint32_t sides = tubes_ && chords > 0 ? tube_sides() : 0;
+    RTCGeometry g = sides > 0    ? attach_tube(cps, first, count, chords)
+                    : chords > 0 ? attach_chords(cps, first, count, chords)
+                                 : attach_bspline(cps, first, count);
     if (clip_begin || clip_end) {
       CurveClip& clip = clips_.emplace_back();
       clip.control_points = cps.data();
       clip.first_segment = first;
       clip.chords = chords;
+      clip.tube_sides = sides;
       clip.clip_begin = clip_begin;
       clip.clip_end = clip_end;
       clip.begin_point = to_f(begin.point);
@@ -568,11 +642,12 @@ void EmbreeScene::attach_curve(RTCScene scene, const std::vector<std::array<floa
     rtcCommitGeometry(g);
     const std::uint32_t id = rtcAttachGeometry(scene, g);
     rtcReleaseGeometry(g);
-    primitives_ += count * std::max(chords, 1u);
+    primitives_ += std::uint64_t(count) * std::max(chords, 1u) * std::max(sides, 1u);
     GeomInfo part = info;
     part.curve = &cps;
     part.first_segment = first;
     part.chords = chords;
+    part.tube_sides = sides;
     if (infos.size() <= id) infos.resize(id + 1);
     infos[id] = part;
   };
@@ -593,11 +668,21 @@ void curve_clip_filter(const RTCFilterFunctionNArguments* args) {
     if (args->valid[i] != -1) continue;
     const float u = RTCHitN_u(args->hit, args->N, i);
     const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-    const Vec3f ng{RTCHitN_Ng_x(args->hit, args->N, i), RTCHitN_Ng_y(args->hit, args->N, i),
-                   RTCHitN_Ng_z(args->hit, args->N, i)};
-    const CurvePoint c = spline_point(clip->control_points, clip->first_segment, clip->chords, prim, u);
-    const float len = length(ng);
-    const Vec3f p = len > 0 ? c.position + ng * (c.radius / len) : c.position;
+    Vec3f p;
+    if (clip->tube_sides > 0) {
+      // Embree has set the ray's tfar to this hit's distance.
+      const float t = RTCRayN_tfar(args->ray, args->N, i);
+      p = Vec3f{RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                RTCRayN_org_z(args->ray, args->N, i)} +
+          Vec3f{RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                RTCRayN_dir_z(args->ray, args->N, i)} * t;
+    } else {
+      const Vec3f ng{RTCHitN_Ng_x(args->hit, args->N, i), RTCHitN_Ng_y(args->hit, args->N, i),
+                     RTCHitN_Ng_z(args->hit, args->N, i)};
+      const CurvePoint c = spline_point(clip->control_points, clip->first_segment, clip->chords, prim, u);
+      const float len = length(ng);
+      p = len > 0 ? c.position + ng * (c.radius / len) : c.position;
+    }
     if (clip->clip_begin && !(dot(p - clip->begin_point, clip->begin_normal) >= 0)) args->valid[i] = 0;
     if (clip->clip_end && !(dot(p - clip->end_point, clip->end_normal) <= 0)) args->valid[i] = 0;
   }
@@ -656,7 +741,9 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, float t_max) co
   Vec3d ns = ng;
   Vec3d tangent = cable_to_world_[has_instance ? scene_.instances[instance].cable : 0].c2;
   if (info->kind == Kind::Curve) {
-    const CurvePoint c = spline_point(info->curve->data(), info->first_segment, info->chords, rh.hit.primID, rh.hit.u);
+    ChordHit at{rh.hit.primID, rh.hit.u};
+    if (info->tube_sides > 0) at = tube_chord_hit(rh.hit.primID, rh.hit.v, info->tube_sides);
+    const CurvePoint c = spline_point(info->curve->data(), info->first_segment, info->chords, at.chord, at.u);
     tangent = xf->vector(Vec3d(c.derivative));
     // A chord's own normal turns at every joint: shade with the B-spline's, the normal
     // of the tube at the hit (ng stays the traced surface's, for ray offsets).
@@ -664,7 +751,17 @@ std::optional<SurfaceHit> EmbreeScene::intersect(const Ray& ray, float t_max) co
       const Vec3d axis = normalize(Vec3d(c.derivative));
       Vec3d radial = xf->inverse_point(Vec3d(hit.p)) - Vec3d(c.position);
       radial = radial - axis * dot(radial, axis);
-      if (length_squared(radial) > 0) ns = xf->vector(normalize(radial));
+      if (length_squared(radial) > 0) {
+        radial = normalize(radial);
+        ns = xf->vector(radial);
+        // A facet lies inside the tube: move the hit out onto the tube, which no ray
+        // leaving it outwards can hit again, and offset rays from there along ns (from
+        // the facet, rays near the shading terminator would hit their own facet).
+        if (info->tube_sides > 0) {
+          hit.p = to_f(xf->point(Vec3d(c.position) + radial * double(c.radius)));
+          ng = ns;
+        }
+      }
     }
   } else if (info->mesh && info->mesh->normals.size() == info->mesh->positions.size()) {
     const geometry::TriangleMesh& mesh = *info->mesh;

@@ -79,6 +79,12 @@ class EmbreeScene {
     /// 9% less render time at equal error, for 3.7 against 1.9 MiB (7-11 chords per
     /// segment); on the catalog scenes within +-3% either way (helix bench shows both).
     bool curves_as_chords = true;
+    /// Chords as triangle tubes (tube_sides() facets round each) where every round-wire
+    /// prototype fits flattened within kFlattenBudgetBytes: Embree intersects a triangle
+    /// faster than a cone. A hit is moved onto the B-spline's exact tube and shaded
+    /// there (normal, tangent, ray origin), so the facets only set the silhouette, to
+    /// within kTubeTolerance. Needs curves_as_chords.
+    bool curves_as_tubes = true;
   };
   /// Chord error allowed, relative to the wire's diameter (the curve fit's own tolerance).
   static constexpr double kChordTolerance = 1e-3;
@@ -87,6 +93,13 @@ class EmbreeScene {
   /// counts as one segment: measured about 110 B each on the bench rope, so the budget errs
   /// towards instancing.
   static constexpr std::int64_t kBytesPerCurveSegment = 160;
+  /// Facet depth allowed for tubes, relative to the wire's diameter.
+  static constexpr double kTubeTolerance = 1e-3;
+  /// Embree's memory per tube facet (a quad: BVH, vertices and indices; an estimate).
+  static constexpr std::int64_t kBytesPerTubeQuad = 96;
+  /// Facets round a tube: the fewest whose depth r (1 - cos(pi / n)) is within
+  /// kTubeTolerance of the diameter 2 r.
+  static std::uint32_t tube_sides();
 
   EmbreeScene(const SceneDescription& scene, std::vector<WorldMesh> world_meshes, const Options& options);
   ~EmbreeScene();
@@ -99,6 +112,8 @@ class EmbreeScene {
   double build_time_s() const { return build_time_s_; }
   std::int64_t peak_bytes() const { return peak_bytes_.load(); }
   std::uint64_t primitive_count() const { return primitives_; }
+  /// Round wires traced as triangle tubes (Options::curves_as_tubes, and they fit)?
+  bool traces_tubes() const { return tubes_; }
 
   /// Filter user data: reject curve hits before the begin cut plane or past the end
   /// one (geometry::CutPlane, in the geometry's space). A part near one end of a bent
@@ -108,6 +123,7 @@ class EmbreeScene {
     const std::array<float, 4>* control_points = nullptr;
     std::uint32_t first_segment = 0;  // segment of the geometry's primitive 0
     std::uint32_t chords = 0;         // chords per segment; 0 = Embree's cubic B-spline
+    std::uint32_t tube_sides = 0;     // chords traced as tubes of this many quads
     bool clip_begin = true, clip_end = true;
     Vec3f begin_point{0, 0, 0}, begin_normal{0, 0, 1};
     Vec3f end_point{0, 0, 0}, end_normal{0, 0, 1};
@@ -123,6 +139,7 @@ class EmbreeScene {
     const std::vector<std::array<float, 4>>* curve = nullptr;  // control points
     std::uint32_t first_segment = 0;  // curves: segment of primitive 0 (a wire is split in parts)
     std::uint32_t chords = 0;         // curves: chords per segment (0: traced as the B-spline)
+    std::uint32_t tube_sides = 0;     // curves: chords as tubes of this many quads
     std::uint32_t material = 0;   // World only
     bool backdrop = false;        // World only
   };
@@ -137,6 +154,10 @@ class EmbreeScene {
   RTCGeometry attach_bspline(const std::vector<std::array<float, 4>>& cps, std::uint32_t first, std::uint32_t count);
   RTCGeometry attach_chords(const std::vector<std::array<float, 4>>& cps, std::uint32_t first, std::uint32_t count,
                             std::uint32_t chords);
+  RTCGeometry attach_tube(const std::vector<std::array<float, 4>>& cps, std::uint32_t first, std::uint32_t count,
+                          std::uint32_t chords);
+  /// Would every round wire of the scene fit flattened as tubes?
+  bool tubes_fit(const SceneDescription& scene) const;
   void attach_curve(RTCScene scene, const std::vector<std::array<float, 4>>& cps, const geometry::CutPlane& begin,
                     const geometry::CutPlane& end, const RigidTransform& space, std::vector<GeomInfo>& infos,
                     GeomInfo info);
@@ -160,6 +181,7 @@ class EmbreeScene {
   double build_time_s_ = 0;
   std::atomic<std::int64_t> current_bytes_{0}, peak_bytes_{0};
   std::uint64_t primitives_ = 0;
+  bool tubes_ = false;  // round wires traced as triangle tubes (Options::curves_as_tubes)
 };
 
 }  // namespace helix::render

@@ -64,7 +64,8 @@ std::unique_ptr<EmbreeScene> make_scene(const SceneDescription& desc, std::optio
   std::vector<WorldMesh> world;
   if (backdrop) world.push_back(std::move(*backdrop));
   return std::make_unique<EmbreeScene>(desc, std::move(world),
-                                       EmbreeScene::Options{instancing, desc.settings.curves_as_meshes, desc.settings.curves_as_chords});
+                                       EmbreeScene::Options{instancing, desc.settings.curves_as_meshes, desc.settings.curves_as_chords,
+                                                            desc.settings.curves_as_tubes});
 }
 
 }  // namespace

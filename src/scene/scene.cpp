@@ -841,6 +841,7 @@ void SceneBuilder::parse_render(const toml::table* table, render::RenderSettings
   if (auto b = r.boolean("denoise")) o.denoise = *b;
   if (auto v = r.integer("threads", detail::closed(0, max_int))) s.threads = static_cast<int>(*v);
   if (auto b = r.boolean("curves_as_meshes")) s.curves_as_meshes = *b;
+  if (auto b = r.boolean("curves_as_tubes")) s.curves_as_tubes = *b;
 }
 
 void SceneBuilder::parse_output(const toml::table* table, render::RenderSettings& s, OutputSpec& o) {

@@ -7,6 +7,7 @@
 #include "embree_scene.h"
 #include "helix/core/error.h"
 #include "helix/core/rng.h"
+#include "helix/geometry/bspline.h"
 #include "render_test_scenes.h"
 #include "studio.h"
 
@@ -119,9 +120,11 @@ TEST(RenderScene, ChordsTraceTheBSplineWithinTheirToleranceAndShadeItsNormal) {
   SceneDescription s = one_wire();
   geometry::RoundBSpline& c = *s.prototypes[0].shapes[0].curve;
   for (auto& cp : c.control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
-  EmbreeScene::Options as_bspline;
+  EmbreeScene::Options as_bspline, as_chords;
   as_bspline.curves_as_chords = false;
-  const EmbreeScene chords(s, {}, {}), bspline(s, {}, as_bspline);
+  as_chords.curves_as_tubes = false;
+  const EmbreeScene chords(s, {}, as_chords), bspline(s, {}, as_bspline);
+  ASSERT_FALSE(chords.traces_tubes());
   ASSERT_GT(chords.primitive_count(), bspline.primitive_count());  // really traced as chords
   const float tolerance = float(EmbreeScene::kChordTolerance * 2.0);  // of the diameter
   for (float z = 0.4f; z < 9.6f; z += 0.29f)
@@ -138,14 +141,65 @@ TEST(RenderScene, ChordsTraceTheBSplineWithinTheirToleranceAndShadeItsNormal) {
     }
 }
 
+TEST(RenderScene, TubesTraceTheBSplineWithinTheirToleranceAndShadeOnIt) {
+  // The bent wire of the test above as triangle tubes: the silhouette within the chord
+  // and facet tolerances, and each hit moved onto the exact tube and shaded there.
+  constexpr double a = 0.08;
+  SceneDescription s = one_wire();
+  geometry::RoundBSpline& c = *s.prototypes[0].shapes[0].curve;
+  for (auto& cp : c.control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
+  EmbreeScene::Options as_bspline;
+  as_bspline.curves_as_chords = false;
+  const EmbreeScene tubes(s, {}, {}), bspline(s, {}, as_bspline);
+  ASSERT_TRUE(tubes.traces_tubes());
+  const float tolerance = float((EmbreeScene::kChordTolerance + EmbreeScene::kTubeTolerance) * 2.0);
+  for (float z = 0.4f; z < 9.6f; z += 0.29f)
+    for (float offset : {-0.6f, -0.2f, 0.0f, 0.35f, 0.7f}) {
+      const Ray r = ray({float(a) * z * z + offset, 5, z}, {0, -1, 0});
+      const auto h = tubes.intersect(r), ref = bspline.intersect(r);
+      ASSERT_TRUE(h && ref) << "z " << z << " offset " << offset;
+      EXPECT_NEAR(h->t, ref->t, 1.5f * tolerance / 0.71f) << "z " << z << " offset " << offset;
+      EXPECT_LT(length(h->p - ref->p), 1.5f * tolerance / 0.71f) << "z " << z << " offset " << offset;
+      // The facet's own normal is off by up to pi / sides: these are the tube's.
+      EXPECT_GT(dot(h->ns, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
+      EXPECT_GT(dot(h->ng, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
+      EXPECT_GT(std::abs(dot(h->tangent, ref->tangent)), 1 - 1e-5f) << "z " << z;
+    }
+}
+
+TEST(RenderScene, TubesOnlyWhereEveryWireFitsTheFlattenBudget) {
+  SceneDescription s = one_wire();
+  EXPECT_TRUE(EmbreeScene(s, {}, {}).traces_tubes());
+  // Enough copies of the wire that their tubes would pass the budget, not their chords
+  // (a wire has at least one chord per segment).
+  const std::int64_t chords =
+      std::int64_t(geometry::bspline_segment_count(s.prototypes[0].shapes[0].curve->control_points));
+  const std::int64_t copies =
+      EmbreeScene::kFlattenBudgetBytes / (chords * EmbreeScene::tube_sides() * EmbreeScene::kBytesPerTubeQuad) + 1;
+  s.instances.assign(std::size_t(copies), s.instances[0]);
+  const EmbreeScene many(s, {}, {});
+  EXPECT_FALSE(many.traces_tubes());
+  EmbreeScene::Options no_tubes;
+  no_tubes.curves_as_tubes = false;
+  EXPECT_EQ(many.primitive_count(), EmbreeScene(s, {}, no_tubes).primitive_count());  // chords, flattened
+}
+
 // Rays leaving a surface (offset origin, direction in the outer hemisphere) must not
-// hit the same convex surface again.
-TEST(RenderScene, NoSelfIntersectionAfterOffset) {
+// hit the same convex surface again: for a tube, the hemisphere of the exact tube's
+// normal, which near the shading terminator points into the facet that was hit.
+class NoSelfIntersection : public ::testing::TestWithParam<bool> {};
+INSTANTIATE_TEST_SUITE_P(RenderScene, NoSelfIntersection, ::testing::Values(false, true),
+                         [](const auto& info) { return info.param ? "Tubes" : "Chords"; });
+
+TEST_P(NoSelfIntersection, AfterOffset) {
   SceneDescription s = one_wire();
   s.prototypes[0].shapes.push_back({test::uv_sphere({30, 40, 500}, 3.0f, 32, 64), {}, 0});  // far from the origin
-  EmbreeScene scene(s, {}, {});
+  EmbreeScene::Options options;
+  options.curves_as_tubes = GetParam();
+  EmbreeScene scene(s, {}, options);
+  ASSERT_EQ(scene.traces_tubes(), GetParam());
   Pcg32 rng(7);
-  int tested = 0, failures = 0;
+  int tested = 0, failures = 0, tested_grazing = 0, failures_grazing = 0;
   for (int i = 0; i < 20000; ++i) {
     const bool sphere = i % 2;
     const Vec3f target = sphere ? Vec3f(30, 40, 500) : Vec3f(0, 0, 1 + 8 * rng.next_float());
@@ -162,9 +216,20 @@ TEST(RenderScene, NoSelfIntersectionAfterOffset) {
     ++tested;
     const Vec3f o = offset_ray_origin(hit->p, hit->ng);
     if (scene.intersect(ray(o, d)) || scene.occluded(o, d, INFINITY)) ++failures;
+    if (sphere) continue;
+    // A wire shades with its exact normal: a direction just above that tangent plane
+    // (as a BSDF or light sample near the terminator) leaves the wire too, spawned as
+    // the integrator spawns it.
+    const Vec3f along = normalize(d - hit->ns * dot(d, hit->ns));
+    const Vec3f grazing = normalize(along + hit->ns * 0.01f);
+    ++tested_grazing;
+    const Vec3f og = spawn_origin(*hit, grazing);
+    if (scene.intersect(ray(og, grazing)) || scene.occluded(og, grazing, INFINITY)) ++failures_grazing;
   }
   EXPECT_GT(tested, 10000);
   EXPECT_EQ(failures, 0);
+  EXPECT_GT(tested_grazing, 4000);
+  EXPECT_EQ(failures_grazing, 0);
 }
 
 TEST(RenderScene, OffsetScalesWithMagnitude) {
@@ -178,9 +243,10 @@ TEST(RenderScene, OffsetScalesWithMagnitude) {
 
 TEST(RenderScene, InstancedFlattenedAndAutomaticAgree) {
   SceneDescription s = test::small_scene();
-  EmbreeScene inst(s, {}, {Instancing::Instanced, false});
-  EmbreeScene flat(s, {}, {Instancing::Flattened, false});
-  EmbreeScene automatic(s, {}, {Instancing::Automatic, false});
+  // As chords: tubes instanced and flattened turn their facets differently.
+  EmbreeScene inst(s, {}, {Instancing::Instanced, false, true, false});
+  EmbreeScene flat(s, {}, {Instancing::Flattened, false, true, false});
+  EmbreeScene automatic(s, {}, {Instancing::Automatic, false, true, false});
   EXPECT_LT(inst.primitive_count(), flat.primitive_count());
   // The round wires of the small scene are flattened, anything tessellated stays instanced.
   EXPECT_GT(automatic.primitive_count(), inst.primitive_count());
