@@ -44,8 +44,8 @@ Command add_bench_command(CLI::App& root) {
                                         {"B-splines, automatic", false, Instancing::Automatic, false},
                                         {"meshes, instanced", true, Instancing::Instanced},
                                         {"meshes, flattened", true, Instancing::Flattened}};
-            std::printf("%-20s %10s %12s %14s %14s %8s %12s\n", "geometry", "build s", "embree MiB", "trace Mray/s",
-                        "path Mray/s", "ratio", "samples/s");
+            std::printf("%-20s %10s %12s %12s %14s %14s %8s %12s\n", "geometry", "build s", "embree MiB", "primitives",
+                        "trace Mray/s", "path Mray/s", "ratio", "samples/s");
             for (const Variant& v : variants) {
               render::SceneDescription description = loaded.scene.description;
               description.settings.width = options->width;
@@ -63,8 +63,9 @@ Command add_bench_command(CLI::App& root) {
               bench.instancing = v.instancing;
               const render::BenchmarkStats s = render::benchmark_render(description, bench);
               const double samples_per_s = s.render.time_s > 0 ? double(s.render.samples) / s.render.time_s : 0;
-              std::printf("%-20s %10.3f %12.1f %14.2f %14.2f %8.3f %12.0f\n", v.name, s.build.build_time_s,
-                          double(s.build.embree_bytes) / (1024.0 * 1024.0), s.traversal_rays_per_s * 1e-6,
+              std::printf("%-20s %10.3f %12.1f %12llu %14.2f %14.2f %8.3f %12.0f\n", v.name, s.build.build_time_s,
+                          double(s.build.embree_bytes) / (1024.0 * 1024.0),
+                          static_cast<unsigned long long>(s.build.primitives), s.traversal_rays_per_s * 1e-6,
                           s.path_tracer_rays_per_s * 1e-6,
                           s.traversal_rays_per_s > 0 ? s.path_tracer_rays_per_s / s.traversal_rays_per_s : 0,
                           samples_per_s);

@@ -328,7 +328,7 @@ bool EmbreeScene::tubes_fit(const SceneDescription& scene) const {
     // Prototypes with meshes stay instanced (flatten_plan): their tubes are built once.
     quads += chords * (meshes ? 1 : uses[p]) * tube_sides();
   }
-  return quads * kBytesPerTubeQuad <= kFlattenBudgetBytes;
+  return quads * kBytesPerTubeQuad <= kTubeBudgetBytes;
 }
 
 std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const {

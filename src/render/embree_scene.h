@@ -79,9 +79,12 @@ class EmbreeScene {
     /// 9% less render time at equal error, for 3.7 against 1.9 MiB (7-11 chords per
     /// segment); on the catalog scenes within +-3% either way (helix bench shows both).
     bool curves_as_chords = true;
-    /// Chords as triangle tubes (tube_sides() facets round each) where every round-wire
-    /// prototype fits flattened within kFlattenBudgetBytes: Embree intersects a triangle
-    /// faster than a cone. A hit is moved onto the B-spline's exact tube and shaded
+    /// Chords as tubes of quads (tube_sides() round each) where all the scene's round
+    /// wires fit flattened within kTubeBudgetBytes: Embree intersects a quad faster than
+    /// a cone, but a large BVH of small facets loses it again. helix bench, 16 spp:
+    /// bench rope (136 MiB of tubes) 1.2-1.27x the samples/s of chords; default scene,
+    /// 6x36 rope (470 MiB) and aircraft 7x19 (366 MiB) 0.9-1.0x, also at 1600x1000;
+    /// ACSR (12 MiB) 1.08x. A hit is moved onto the B-spline's exact tube and shaded
     /// there (normal, tangent, ray origin), so the facets only set the silhouette, to
     /// within kTubeTolerance. Needs curves_as_chords.
     bool curves_as_tubes = true;
@@ -93,10 +96,14 @@ class EmbreeScene {
   /// counts as one segment: measured about 110 B each on the bench rope, so the budget errs
   /// towards instancing.
   static constexpr std::int64_t kBytesPerCurveSegment = 160;
-  /// Facet depth allowed for tubes, relative to the wire's diameter.
+  /// Facet depth allowed for tubes, relative to the wire's diameter: at 4e-3 (25 sides)
+  /// the thinner silhouettes darkened the bench rope by 0.35% against its reference and
+  /// added 8% to its relMSE; at 1e-3 (50 sides) neither is measurable.
   static constexpr double kTubeTolerance = 1e-3;
-  /// Embree's memory per tube facet (a quad: BVH, vertices and indices; an estimate).
-  static constexpr std::int64_t kBytesPerTubeQuad = 96;
+  static constexpr std::int64_t kTubeBudgetBytes = std::int64_t(256) << 20;
+  /// Embree's peak memory per tube facet (a quad: BVH, vertices, indices and the build's
+  /// own): measured 140 B on the bench rope, 170 B on the aircraft 7x19 strand.
+  static constexpr std::int64_t kBytesPerTubeQuad = 160;
   /// Facets round a tube: the fewest whose depth r (1 - cos(pi / n)) is within
   /// kTubeTolerance of the diameter 2 r.
   static std::uint32_t tube_sides();

@@ -175,7 +175,7 @@ TEST(RenderScene, TubesOnlyWhereEveryWireFitsTheFlattenBudget) {
   const std::int64_t chords =
       std::int64_t(geometry::bspline_segment_count(s.prototypes[0].shapes[0].curve->control_points));
   const std::int64_t copies =
-      EmbreeScene::kFlattenBudgetBytes / (chords * EmbreeScene::tube_sides() * EmbreeScene::kBytesPerTubeQuad) + 1;
+      EmbreeScene::kTubeBudgetBytes / (chords * EmbreeScene::tube_sides() * EmbreeScene::kBytesPerTubeQuad) + 1;
   s.instances.assign(std::size_t(copies), s.instances[0]);
   const EmbreeScene many(s, {}, {});
   EXPECT_FALSE(many.traces_tubes());
