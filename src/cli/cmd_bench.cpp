@@ -34,7 +34,7 @@ Command add_bench_command(CLI::App& root) {
               bool meshes;
               render::Instancing instancing;
               bool chords = true;  // round wires traced as chords, or as Embree's cubic B-splines
-              bool tubes = false;  // the chords as triangle tubes
+              bool tubes = false;  // the chords as quad tubes
             };
             using render::Instancing;
             const Variant variants[] = {{"tubes, automatic", false, Instancing::Automatic, true, true},

@@ -35,6 +35,31 @@ CurvePoint spline_point(const std::array<float, 4>* cps, std::uint32_t first_seg
   return evaluate_bspline(cps, first_segment + prim / chords, (float(prim % chords) + u) / float(chords));
 }
 
+/// What flattening a prototype costs: its curve primitives (chords, or B-spline segments
+/// when not traced as chords) and whether it holds tessellated shapes (which keep it
+/// instanced, EmbreeScene::flatten_plan).
+struct PrototypeCurves {
+  std::int64_t primitives = 0;
+  bool meshes = false;
+};
+PrototypeCurves prototype_curves(const PrototypeDesc& prototype, bool as_chords) {
+  PrototypeCurves out;
+  for (const ShapeDesc& shape : prototype.shapes) {
+    if (shape.curve)
+      out.primitives += std::int64_t(bspline_segment_count(shape.curve->control_points)) *
+                        (as_chords ? chords_per_segment(shape.curve->control_points) : 1);
+    out.meshes |= shape.mesh.has_value();
+  }
+  return out;
+}
+
+/// How many instances use each prototype.
+std::vector<std::int64_t> prototype_uses(const SceneDescription& scene) {
+  std::vector<std::int64_t> uses(scene.prototypes.size(), 0);
+  for (const InstanceDesc& inst : scene.instances) ++uses[inst.prototype];
+  return uses;
+}
+
 /// Where on its chord a tube facet's hit lies: facet j of chord k is quad k sides + j,
 /// from ring k to ring k + 1, which Embree parametrizes with v along the chord.
 struct ChordHit {
@@ -313,20 +338,12 @@ std::uint32_t EmbreeScene::tube_sides() {
 }
 
 bool EmbreeScene::tubes_fit(const SceneDescription& scene) const {
-  std::vector<std::int64_t> uses(scene.prototypes.size(), 0);
-  for (const InstanceDesc& inst : scene.instances) ++uses[inst.prototype];
+  const std::vector<std::int64_t> uses = prototype_uses(scene);
   std::int64_t quads = 0;
   for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
-    std::int64_t chords = 0;
-    bool meshes = false;
-    for (const ShapeDesc& shape : scene.prototypes[p].shapes) {
-      if (shape.curve)
-        chords += std::int64_t(bspline_segment_count(shape.curve->control_points)) *
-                  chords_per_segment(shape.curve->control_points);
-      meshes |= shape.mesh.has_value();
-    }
+    const PrototypeCurves curves = prototype_curves(scene.prototypes[p], true);
     // Prototypes with meshes stay instanced (flatten_plan): their tubes are built once.
-    quads += chords * (meshes ? 1 : uses[p]) * tube_sides();
+    quads += curves.primitives * (curves.meshes ? 1 : uses[p]) * tube_sides();
   }
   return quads * kBytesPerTubeQuad <= kTubeBudgetBytes;
 }
@@ -334,21 +351,13 @@ bool EmbreeScene::tubes_fit(const SceneDescription& scene) const {
 std::vector<bool> EmbreeScene::flatten_plan(const SceneDescription& scene) const {
   std::vector<bool> flatten(scene.prototypes.size(), options_.instancing == Instancing::Flattened);
   if (options_.instancing != Instancing::Automatic || options_.curves_as_meshes) return flatten;
-  std::vector<std::int64_t> uses(scene.prototypes.size(), 0);
-  for (const InstanceDesc& inst : scene.instances) ++uses[inst.prototype];
+  const std::vector<std::int64_t> uses = prototype_uses(scene);
+  const std::int64_t per_primitive = tubes_ ? tube_sides() * kBytesPerTubeQuad : kBytesPerCurveSegment;
   std::int64_t budget = kFlattenBudgetBytes;
   for (std::size_t p = 0; p < scene.prototypes.size(); ++p) {
-    std::int64_t segments = 0;
-    bool meshes = false;
-    for (const ShapeDesc& shape : scene.prototypes[p].shapes) {
-      if (shape.curve)
-        segments += std::int64_t(bspline_segment_count(shape.curve->control_points)) *
-                    (options_.curves_as_chords ? chords_per_segment(shape.curve->control_points) : 1);
-      meshes |= shape.mesh.has_value();
-    }
-    const std::int64_t per_segment = tubes_ ? tube_sides() * kBytesPerTubeQuad : kBytesPerCurveSegment;
-    const std::int64_t bytes = segments * uses[p] * per_segment;
-    if (segments > 0 && !meshes && bytes <= budget) {
+    const PrototypeCurves curves = prototype_curves(scene.prototypes[p], options_.curves_as_chords);
+    const std::int64_t bytes = curves.primitives * uses[p] * per_primitive;
+    if (curves.primitives > 0 && !curves.meshes && bytes <= budget) {
       flatten[p] = true;
       budget -= bytes;
     }

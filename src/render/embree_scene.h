@@ -119,7 +119,7 @@ class EmbreeScene {
   double build_time_s() const { return build_time_s_; }
   std::int64_t peak_bytes() const { return peak_bytes_.load(); }
   std::uint64_t primitive_count() const { return primitives_; }
-  /// Round wires traced as triangle tubes (Options::curves_as_tubes, and they fit)?
+  /// Round wires traced as quad tubes (Options::curves_as_tubes, and they fit)?
   bool traces_tubes() const { return tubes_; }
 
   /// Filter user data: reject curve hits before the begin cut plane or past the end
@@ -188,7 +188,7 @@ class EmbreeScene {
   double build_time_s_ = 0;
   std::atomic<std::int64_t> current_bytes_{0}, peak_bytes_{0};
   std::uint64_t primitives_ = 0;
-  bool tubes_ = false;  // round wires traced as triangle tubes (Options::curves_as_tubes)
+  bool tubes_ = false;  // round wires traced as quad tubes (Options::curves_as_tubes)
 };
 
 }  // namespace helix::render

@@ -20,6 +20,14 @@ SceneDescription one_wire(bool curves_as_meshes = false) {
 
 Ray ray(Vec3f o, Vec3f d) { return {o, normalize(d)}; }
 
+/// The wire of one_wire() bent as x = a z^2 (uniform cubic B-splines reproduce the slope
+/// 2 a z of a quadratic exactly).
+SceneDescription bent_wire(double a) {
+  SceneDescription s = one_wire();
+  for (auto& cp : s.prototypes[0].shapes[0].curve->control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
+  return s;
+}
+
 TEST(RenderScene, CableToWorldIsIdentityForAxisZUpY) {
   const RigidTransform xf = cable_to_world(one_wire().placements.at(0));
   EXPECT_NEAR(distance(xf.point({1, 2, 3}), Vec3d(1, 2, 3)), 0, 1e-12);
@@ -95,13 +103,10 @@ TEST(RenderScene, MeshTangentIsTheWiresNotTheCableAxis) {
 }
 
 TEST(RenderScene, CurvedWireShadesTheSegmentThatWasHit) {
-  // A wire bent as x = a z^2 (uniform cubic B-splines reproduce the slope 2 a z of a
-  // quadratic exactly). Its interior and its two ends are separate Embree geometries
-  // (only the ends carry the clip filter): every part must shade its own segment.
+  // A bent wire's interior and its two ends are separate Embree geometries (only the
+  // ends carry the clip filter): every part must shade its own segment.
   constexpr double a = 0.02;
-  SceneDescription s = one_wire();
-  geometry::RoundBSpline& c = *s.prototypes[0].shapes[0].curve;
-  for (auto& cp : c.control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
+  const SceneDescription s = bent_wire(a);  // the scene keeps references into it
   EmbreeScene scene(s, {}, {});
   for (float z = 0.3f; z < 9.8f; z += 0.37f) {
     const float x = float(a) * z * z;
@@ -117,9 +122,7 @@ TEST(RenderScene, ChordsTraceTheBSplineWithinTheirToleranceAndShadeItsNormal) {
   // A strongly bent wire (x = a z^2, radius 1) traced as chords and as Embree's cubic
   // B-spline: the same hits to within the chord tolerance, the same normals.
   constexpr double a = 0.08;
-  SceneDescription s = one_wire();
-  geometry::RoundBSpline& c = *s.prototypes[0].shapes[0].curve;
-  for (auto& cp : c.control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
+  const SceneDescription s = bent_wire(a);
   EmbreeScene::Options as_bspline, as_chords;
   as_bspline.curves_as_chords = false;
   as_chords.curves_as_tubes = false;
@@ -142,12 +145,10 @@ TEST(RenderScene, ChordsTraceTheBSplineWithinTheirToleranceAndShadeItsNormal) {
 }
 
 TEST(RenderScene, TubesTraceTheBSplineWithinTheirToleranceAndShadeOnIt) {
-  // The bent wire of the test above as triangle tubes: the silhouette within the chord
+  // The bent wire of the test above as quad tubes: the silhouette within the chord
   // and facet tolerances, and each hit moved onto the exact tube and shaded there.
   constexpr double a = 0.08;
-  SceneDescription s = one_wire();
-  geometry::RoundBSpline& c = *s.prototypes[0].shapes[0].curve;
-  for (auto& cp : c.control_points) cp[0] = float(a * double(cp[2]) * double(cp[2]));
+  const SceneDescription s = bent_wire(a);
   EmbreeScene::Options as_bspline;
   as_bspline.curves_as_chords = false;
   const EmbreeScene tubes(s, {}, {}), bspline(s, {}, as_bspline);

@@ -190,7 +190,7 @@ struct RenderSettings {
   int threads = 0;             // 0 = all cores
   bool curves_as_meshes = false;  // render round wires as tessellated meshes (benchmarks)
   bool curves_as_chords = true;   // trace round-wire B-splines as round linear chords (faster; see EmbreeScene)
-  bool curves_as_tubes = true;    // the chords as triangle tubes when they fit flattened (faster; see EmbreeScene)
+  bool curves_as_tubes = true;    // the chords as quad tubes when they fit flattened (faster; see EmbreeScene)
 };
 
 struct SceneDescription {
