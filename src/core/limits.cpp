@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <utility>
 
@@ -128,6 +130,13 @@ void check_exr_header(const std::string& file, const std::string& key) {
   if (claimed > 16384.0 * double(size) + double(4 << 20))
     corrupt(fmt::format("its {:.0f} pixels of {:.0f} bytes cannot come from {} bytes of file", pixels,
                         bytes_per_pixel, size));
+}
+
+std::string image_reader_name(const std::string& file) {
+  std::string name = std::filesystem::path(file).extension().string();
+  if (!name.empty()) name.erase(0, 1);
+  for (char& c : name) c = char(std::tolower(static_cast<unsigned char>(c)));  // ".Exr" is an EXR
+  return name;
 }
 
 }  // namespace helix

@@ -74,11 +74,13 @@ Image read_image(const fs::path& path) {
   // Values as stored: no premultiplication of PNG / TIFF colour by its alpha.
   OIIO::ImageSpec config;
   config.attribute("oiio:UnassociatedAlpha", 1);
-  auto input = OIIO::ImageInput::open(path.string(), &config);
-  if (!input) {
-    throw InputError(Diagnostic{{path.string(), 0, 0, ""}, "cannot read image: " + OIIO::geterror()});
+  // Only the reader the extension names (helix/core/limits.h).
+  auto input = OIIO::ImageInput::create(image_reader_name(path.string()));
+  OIIO::ImageSpec spec;
+  if (!input || !input->open(path.string(), spec, config)) {
+    const std::string why = input ? input->geterror() : OIIO::geterror();
+    throw InputError(Diagnostic{{path.string(), 0, 0, ""}, "cannot read image: " + why});
   }
-  const OIIO::ImageSpec& spec = input->spec();
   check_image_size(path.string(), "", spec.width, spec.height, spec.nchannels);
   Image image = Image::filled(spec.width, spec.height, {});
   for (int c = 0; c < spec.nchannels; ++c) image.channels.push_back(spec.channel_name(c));

@@ -147,9 +147,11 @@ Diagnostic map_error(const std::string& path, const std::string& message) {
 // R, G, B of every pixel (one channel: grey; two: grey from the first).
 std::vector<Rgb> read_texels(const std::string& path, int* width, int* height) {
   check_exr_header(path, "environment.map");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw InputError(map_error(path, "cannot read the environment map: " + OIIO::geterror()));
-  const OIIO::ImageSpec& spec = in->spec();
+  // Only the reader the extension names (helix/core/limits.h).
+  auto in = OIIO::ImageInput::create(image_reader_name(path));
+  OIIO::ImageSpec spec;
+  if (!in || !in->open(path, spec))
+    throw InputError(map_error(path, "cannot read the environment map: " + (in ? in->geterror() : OIIO::geterror())));
   const int nc = std::min(spec.nchannels, 3);
   check_image_size(path, "environment.map", spec.width, spec.height, nc > 0 ? 3 : 0);  // stored as RGB
   static_assert(sizeof(Rgb) == 3 * sizeof(float));

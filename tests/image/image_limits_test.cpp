@@ -8,6 +8,7 @@
 
 #include "helix/core/error.h"
 #include "helix/core/limits.h"
+#include "helix/image/color_management.h"
 #include "helix/image/image.h"
 #include "test_util.h"
 
@@ -70,6 +71,18 @@ TEST(ImageLimits, ExrWhoseAttributeClaimsMoreThanTheFileIsRefusedBeforeOpenExrRe
   std::ofstream(text) << "hello";
   EXPECT_NO_THROW(check_exr_header(text.string(), ""));
   EXPECT_THROW((void)read_image(text), InputError);
+}
+
+TEST(ImageLimits, AFileIsReadOnlyAsTheFormatItsExtensionNames) {
+  // OpenImageIO's open() tries every other reader when the extension's refuses a file;
+  // the fuzzer found a corrupt .exr that one of them took as a 12663 x 2053 image.
+  const fs::path dir = test::fresh_dir();
+  const fs::path png = dir / "small.png", exr = dir / "small.exr";
+  write_display_referred(Image::filled(4, 3, {"R", "G", "B"}, 0.5f), png);
+  EXPECT_EQ(read_image(png).width, 4);
+  fs::copy_file(png, exr);
+  const std::string message = message_of([&] { (void)read_image(exr); });
+  EXPECT_NE(message.find("cannot read image"), std::string::npos) << message;
 }
 
 }  // namespace

@@ -324,6 +324,24 @@ TEST(EnvironmentMap, AMissingFileIsAnInputErrorNamingFileAndKey) {
   EXPECT_THROW((void)EnvironmentMap::from_texels(std::vector<Rgb>(5), 2, 2), InputError);
 }
 
+TEST(EnvironmentMap, AFileWhoseContentIsNotItsExtensionsFormatIsRefused) {
+  // A valid image named .exr: OpenImageIO's open() would fall back to the PNG reader
+  // (and its fallback readers take some corrupt files as huge images: a fuzz timeout).
+  const std::string exr = write_exr("renamed_png.exr", std::vector<float>(2 * 2 * 3, 0.5f), 2, 2);
+  ASSERT_FALSE(exr.empty());
+  const std::string png = std::string(HELIX_TEST_OUTPUT_DIR) + "/renamed_png.png";
+  std::filesystem::rename(write_exr("renamed_png_source.png", std::vector<float>(2 * 2 * 3, 0.5f), 2, 2), png);
+  EXPECT_EQ(EnvironmentMap::load(png).width(), 2);
+  std::filesystem::copy_file(png, exr, std::filesystem::copy_options::overwrite_existing);
+  try {
+    (void)EnvironmentMap::load(exr);
+    FAIL() << "a PNG named .exr was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.diagnostics()[0].where.file, exr);
+    EXPECT_EQ(e.diagnostics()[0].where.key, "environment.map");
+  }
+}
+
 // Blender's studio lights (Debian package `blender`), when installed; CI does not have
 // them (the EXR test above covers loading there). HELIX_ENVIRONMENT_MAP names another
 // map to time.

@@ -32,4 +32,11 @@ namespace helix {
 /// OpenEXR library reads it, which allocates what a corrupt size field claims.
 void check_exr_header(const std::string& file, const std::string& key);
 
+/// The name to create an image reader from: the file's extension without the dot, in
+/// lower case ("exr"), empty without one. Readers are made from it, not from the file:
+/// given a file, OpenImageIO probes every other format when the extension's reader
+/// refuses it, and some of them took a corrupt 357-byte .exr for a 12663 x 2053 image
+/// (a fuzz timeout).
+std::string image_reader_name(const std::string& file);
+
 }  // namespace helix
