@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <utility>
 
 #include "helix/core/error.h"
@@ -59,6 +60,14 @@ int natural_size(const std::string& type) {
   return -1;
 }
 
+// Scanlines in one chunk of a scanline file, by OpenEXR's compression code (OpenEXR's
+// technical introduction, "Scan Lines"): none, RLE, ZIPS 1; ZIP, PXR24 16; PIZ, B44,
+// B44A, DWAA 32; DWAB 256.
+int scanlines_per_chunk(int compression) {
+  static constexpr int kLines[] = {1, 1, 1, 16, 32, 16, 32, 32, 32, 256};
+  return compression >= 0 && compression < int(std::size(kLines)) ? kLines[compression] : 1;
+}
+
 // A little-endian 32-bit integer, as OpenEXR stores them.
 std::int64_t read_int32(std::ifstream& in) {
   unsigned char b[4] = {};
@@ -83,7 +92,9 @@ void check_exr_header(const std::string& file, const std::string& key) {
     throw InputError(Diagnostic{{file, 0, 0, key}, "not a valid OpenEXR file: " + why});
   };
   // The (first) header: attributes `name\0 type\0 size:int32 value[size]`, ended by an empty name.
-  double pixels = 0, bytes_per_pixel = 0;
+  double pixels = 0, width = 0, bytes_per_pixel = 0;
+  int compression = 0;
+  double tile_pixels = 0;  // a tiled file's tile, x size times y size
   for (std::string name, type;;) {
     if (!read_name(in, name)) corrupt("the header is cut short");
     if (name.empty()) break;
@@ -101,7 +112,13 @@ void check_exr_header(const std::string& file, const std::string& key) {
     if (name == "dataWindow" && type == "box2i") {
       const double x0 = double(read_int32(in)), y0 = double(read_int32(in));
       const double x1 = double(read_int32(in)), y1 = double(read_int32(in));
-      pixels = (x1 - x0 + 1) * (y1 - y0 + 1);
+      width = x1 - x0 + 1;
+      pixels = width * (y1 - y0 + 1);
+    } else if (name == "compression" && type == "compression") {
+      compression = in.get();
+    } else if (name == "tiles" && type == "tiledesc") {
+      tile_pixels = double(std::uint32_t(read_int32(in)));
+      tile_pixels *= double(std::uint32_t(read_int32(in)));
     } else if (type == "chlist") {
       // name\0, pixel type (0 uint, 1 half, 2 float), 12 more bytes; ended by an empty name.
       std::string channel;
@@ -126,10 +143,18 @@ void check_exr_header(const std::string& file, const std::string& key) {
   // A decompression bomb: no OpenEXR codec packs pixels 16384:1 (deflate's limit is
   // about 1032:1), so a file that claims more is corrupt, and reading it would only
   // allocate and fail.
+  const double allowed = 16384.0 * double(size) + double(4 << 20);
   const double claimed = pixels * bytes_per_pixel;
-  if (claimed > 16384.0 * double(size) + double(4 << 20))
+  if (claimed > allowed)
     corrupt(fmt::format("its {:.0f} pixels of {:.0f} bytes cannot come from {} bytes of file", pixels,
                         bytes_per_pixel, size));
+  // OpenEXR allocates buffers for whole chunks (a tile, or all the scanlines of one)
+  // before it reads a pixel, even where the image is smaller than a chunk: a 603-byte
+  // ZIP file one scanline of 458753 pixels high took 44 MB a buffer (3.5 s under ASan).
+  const double chunk = (tile_pixels > 0 ? tile_pixels : width * scanlines_per_chunk(compression)) * bytes_per_pixel;
+  if (chunk > allowed)
+    corrupt(fmt::format("one chunk of its pixels takes {:.0f} bytes, more than {} bytes of file can hold", chunk,
+                        size));
 }
 
 std::string image_reader_name(const std::string& file) {

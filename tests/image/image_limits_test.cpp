@@ -73,6 +73,32 @@ TEST(ImageLimits, ExrWhoseAttributeClaimsMoreThanTheFileIsRefusedBeforeOpenExrRe
   EXPECT_THROW((void)read_image(text), InputError);
 }
 
+TEST(ImageLimits, ExrWhoseChunkBuffersTheFileCannotFillIsRefused) {
+  // OpenEXR allocates whole chunks (16 scanlines for ZIP) before reading: one scanline
+  // 458753 pixels wide claims 2.75 MB of pixels, within the bomb bound for a few hundred
+  // bytes, but 44 MB a chunk buffer.
+  const fs::path dir = test::fresh_dir();
+  const auto one_wide_line = [&](const std::string& compression) {
+    const fs::path path = dir / (compression + ".exr");
+    write_exr(Image::filled(4, 1, {"R", "G", "B"}, 0.5f), path, {ExrPixelType::kHalf, compression});
+    EXPECT_NO_THROW(check_exr_header(path.string(), "")) << compression;  // 4 pixels: fine
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    in.close();
+    const std::size_t window = bytes.find(std::string("dataWindow\0box2i\0", 17));
+    EXPECT_NE(window, std::string::npos);
+    if (window != std::string::npos)  // after the name, type and size: x0, y0, then x1
+      bytes.replace(window + 17 + 4 + 8, 4, std::string("\x00\x00\x07\x00", 4));  // x1 = 458752
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  };
+  const fs::path zip = one_wide_line("zip");
+  const std::string message = message_of([&] { check_exr_header(zip.string(), ""); });
+  EXPECT_NE(message.find("one chunk of its pixels takes 44040288 bytes"), std::string::npos) << message;
+  // Uncompressed, a chunk is one scanline: the same pixels pass.
+  EXPECT_NO_THROW(check_exr_header(one_wide_line("none").string(), ""));
+}
+
 TEST(ImageLimits, AFileIsReadOnlyAsTheFormatItsExtensionNames) {
   // OpenImageIO's open() tries every other reader when the extension's refuses a file;
   // the fuzzer found a corrupt .exr that one of them took as a 12663 x 2053 image.
