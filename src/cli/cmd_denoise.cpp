@@ -20,6 +20,7 @@ Command add_denoise_command(CLI::App& root) {
     int threads = 0;
     bool half = false;
     bool quiet = false;
+    denoise::DenoiseOptions tuning;  // the library's defaults unless given
   };
   auto options = std::make_shared<Options>();
   CLI::App* app = root.add_subcommand(
@@ -32,6 +33,19 @@ Command add_denoise_command(CLI::App& root) {
   app->add_option("--threads", options->threads, "Worker threads (default: all cores)")->check(CLI::Range(1, 1024));
   app->add_flag("--half", options->half, "Write 16-bit half floats (default: 32-bit float)");
   app->add_flag("-q,--quiet", options->quiet, "Print nothing on success");
+  denoise::DenoiseOptions& tuning = options->tuning;
+  app->add_option("--window-radius", tuning.window_radius, "Regression window radius r: (2r+1)^2 pixels")
+      ->check(CLI::Range(1, 15))
+      ->capture_default_str();
+  app->add_option("--patch-radius", tuning.patch_radius, "NL-means patch radius")
+      ->check(CLI::Range(0, 7))
+      ->capture_default_str();
+  app->add_option("--bandwidths", tuning.bandwidths, "NL-means bandwidths of the candidate filters (chosen per pixel)")
+      ->check(CLI::Range(0.01f, 100.0f))
+      ->capture_default_str();
+  app->add_option("--fit-stride", tuning.fit_stride, "Fit regression windows at every n-th pixel in x and y")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
 
   return {app, [options] {
             if (!image::is_exr_file(options->output))
@@ -41,7 +55,7 @@ Command add_denoise_command(CLI::App& root) {
             if (const std::string reason = unwritable_reason(options->output); !reason.empty())
               throw option_error("--output", reason);  // found before denoising, not after
             const image::Image in = image::read_image(options->input);
-            denoise::DenoiseOptions settings;
+            denoise::DenoiseOptions settings = options->tuning;
             settings.threads = options->threads;
             denoise::DenoiseStats stats;
             const image::Image out = denoise::denoise(in, settings, options->input.string(), &stats);

@@ -64,6 +64,31 @@ TEST(DenoiseCli, DenoisesAnExrDeterministically) {
   EXPECT_LT(denoised, noisy / 10);
 }
 
+TEST(DenoiseCli, TuningOptionsReachTheDenoiser) {
+  const fs::path dir = fresh_dir("denoise_tuning");
+  const fs::path in = write_render(dir, "in.exr");
+  // Squared error against the truth (0.5) of green after denoising with these options.
+  const auto error_with = [&](const std::string& options) {
+    const Result run = run_helix("denoise -q " + quote(in) + " -o " + quote(dir / "out.exr") + " " + options);
+    EXPECT_EQ(run.exit_code, 0) << options << ": " << run.out;
+    const helix::image::Image out = helix::image::read_image(dir / "out.exr");
+    double error = 0;
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x) error += std::pow(out.at(x, y, out.channel_index("G")) - 0.5, 2);
+    return error;
+  };
+  const double defaults = error_with("");
+  EXPECT_EQ(error_with("--window-radius 5 --patch-radius 3 --bandwidths 0.5 0.7 --fit-stride 2"), defaults);
+  // On a constant image every wider filter is closer to the truth, a narrower one further.
+  EXPECT_LT(error_with("--window-radius 9 --bandwidths 2"), defaults);
+  EXPECT_GT(error_with("--window-radius 1 --bandwidths 0.05"), defaults);
+  for (const char* bad : {"--window-radius 0", "--bandwidths 0", "--fit-stride 9", "--patch-radius -1"}) {
+    const Result run = run_helix("denoise " + quote(in) + " -o " + quote(dir / "bad.exr") + " " + bad);
+    EXPECT_EQ(run.exit_code, 2) << bad << ": " << run.out;
+    EXPECT_FALSE(fs::exists(dir / "bad.exr")) << bad;
+  }
+}
+
 TEST(DenoiseCli, BadInputIsExitTwoAndWritesNothing) {
   const fs::path dir = fresh_dir("denoise_bad");
   // An EXR without the half buffers.
