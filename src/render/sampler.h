@@ -14,12 +14,12 @@
 
 namespace helix::render {
 
+/// Reverses the 32 bits: the bytes by one instruction, then the bits within each byte.
 constexpr std::uint32_t reverse_bits(std::uint32_t x) {
-  x = ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
-  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  x = __builtin_bswap32(x);
   x = ((x >> 4) & 0x0f0f0f0fu) | ((x & 0x0f0f0f0fu) << 4);
-  x = ((x >> 8) & 0x00ff00ffu) | ((x & 0x00ff00ffu) << 8);
-  return (x >> 16) | (x << 16);
+  x = ((x >> 2) & 0x33333333u) | ((x & 0x33333333u) << 2);
+  return ((x >> 1) & 0x55555555u) | ((x & 0x55555555u) << 1);
 }
 
 /// Laine-Karras style permutation (constants from Burley 2020): each output bit
@@ -53,12 +53,18 @@ constexpr std::uint32_t sobol_dimension1_reference(std::uint32_t index) {
 namespace detail {
 /// The generator matrix is linear over GF(2), so dimension 1 of a 32-bit index is the XOR
 /// of four byte lookups. The scrambled index has all 32 bits set at random, which made
-/// the bit loop above a 32-step branchy loop on every call (5% of render time).
+/// the bit loop above a 32-step branchy loop on every call (5% of render time). The
+/// second set of tables holds the same values bit-reversed (reversal commutes with XOR),
+/// which is the form the Owen scramble takes them in.
 struct SobolDimension1Tables {
   std::uint32_t byte[4][256] = {};
+  std::uint32_t reversed[4][256] = {};
   constexpr SobolDimension1Tables() {
     for (int b = 0; b < 4; ++b)
-      for (std::uint32_t i = 0; i < 256; ++i) byte[b][i] = sobol_dimension1_reference(i << (8 * b));
+      for (std::uint32_t i = 0; i < 256; ++i) {
+        byte[b][i] = sobol_dimension1_reference(i << (8 * b));
+        reversed[b][i] = reverse_bits(byte[b][i]);
+      }
   }
 };
 inline constexpr SobolDimension1Tables kSobolDimension1Tables{};
@@ -69,30 +75,38 @@ constexpr std::uint32_t sobol_dimension1(std::uint32_t index) {
   return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
 }
 
+/// reverse_bits(sobol_dimension1(index)).
+constexpr std::uint32_t sobol_dimension1_reversed(std::uint32_t index) {
+  const auto& t = detail::kSobolDimension1Tables.reversed;
+  return t[0][index & 0xffu] ^ t[1][(index >> 8) & 0xffu] ^ t[2][(index >> 16) & 0xffu] ^ t[3][index >> 24];
+}
+
 constexpr float fixed_to_float(std::uint32_t x) { return static_cast<float>(x >> 8) * 0x1p-24f; }
 
 class SobolSampler {
  public:
   SobolSampler(std::uint64_t scene_seed, std::uint64_t pixel_index, std::uint32_t sample_index)
       : pixel_seed_(mix_bits(mix_bits(scene_seed + 0x9e3779b97f4a7c15ULL) ^ pixel_index)),
-        sample_index_(sample_index) {}
+        reversed_index_(reverse_bits(sample_index)) {}
 
+  // Each value is nested_uniform_scramble(sobol_dimension_k(index), seed) with index =
+  // nested_uniform_scramble(sample index, s.index), written so that bit reversals that
+  // cancel are not done (the sample index's own is done once, in the constructor): the
+  // same bits, with three reversals a pair instead of six.
   float get_1d() {
     const Seeds s = seeds(dimension_++);
-    const std::uint32_t index = nested_uniform_scramble(sample_index_, s.index);
-    return fixed_to_float(nested_uniform_scramble(sobol_dimension0(index), s.x));
+    return fixed_to_float(reverse_bits(laine_karras_permutation(scrambled_index(s), s.x)));
   }
 
   Sample2 get_2d() {
     const Seeds s = seeds(dimension_++);
-    const std::uint32_t index = nested_uniform_scramble(sample_index_, s.index);
-    return {fixed_to_float(nested_uniform_scramble(sobol_dimension0(index), s.x)),
-            fixed_to_float(nested_uniform_scramble(sobol_dimension1(index), s.y))};
+    const std::uint32_t index = scrambled_index(s);
+    return {fixed_to_float(reverse_bits(laine_karras_permutation(index, s.x))),
+            fixed_to_float(reverse_bits(laine_karras_permutation(sobol_dimension1_reversed(index), s.y)))};
   }
 
   std::uint32_t dimension() const { return dimension_; }
 
- private:
   // The three scrambling seeds of a dimension pair from one 64-bit hash: its two
   // halves, and a third 32-bit mix of them.
   struct Seeds {
@@ -106,8 +120,13 @@ class SobolSampler {
     return {lo, hi, third * 0x297a2d39u};
   }
 
+ private:
+  std::uint32_t scrambled_index(const Seeds& s) const {
+    return reverse_bits(laine_karras_permutation(reversed_index_, s.index));
+  }
+
   std::uint64_t pixel_seed_;
-  std::uint32_t sample_index_;
+  std::uint32_t reversed_index_;
   std::uint32_t dimension_ = 0;
 };
 

@@ -48,6 +48,33 @@ TEST(RenderSampler, TableDimensionOneMatchesTheGeneratorMatrix) {
     EXPECT_EQ(sobol_dimension1(index), sobol_dimension1_reference(index)) << index;
 }
 
+TEST(RenderSampler, ValuesAreTheNestedScramblesOfTheSobolPoints) {
+  // get_1d / get_2d skip bit reversals that cancel; they must give exactly the values of
+  // the definition: Owen-scrambled index, then each Sobol dimension Owen-scrambled.
+  for (std::uint32_t a = 0; a < 32; ++a)
+    EXPECT_EQ(reverse_bits(1u << a), 1u << (31 - a)) << a;
+  std::uint64_t state = 99;
+  for (int trial = 0; trial < 20000; ++trial) {
+    state = mix_bits(state + 1);
+    const auto index = static_cast<std::uint32_t>(state >> 7);
+    SobolSampler sampler(state, state >> 32, index);
+    const std::uint32_t dimension = std::uint32_t(trial % 6);
+    for (std::uint32_t d = 0; d < dimension; ++d) sampler.get_1d();
+    const SobolSampler::Seeds s = sampler.seeds(dimension);
+    const std::uint32_t scrambled = nested_uniform_scramble(index, s.index);
+    const float x = fixed_to_float(nested_uniform_scramble(sobol_dimension0(scrambled), s.x));
+    const float y = fixed_to_float(nested_uniform_scramble(sobol_dimension1(scrambled), s.y));
+    if (trial % 2) {
+      ASSERT_EQ(sampler.get_1d(), x) << trial;
+    } else {
+      const Sample2 p = sampler.get_2d();
+      ASSERT_EQ(p.x, x) << trial;
+      ASSERT_EQ(p.y, y) << trial;
+    }
+    ASSERT_EQ(sobol_dimension1_reversed(scrambled), reverse_bits(sobol_dimension1(scrambled)));
+  }
+}
+
 TEST(RenderSampler, DecorrelatedAcrossPixelsAndDimensions) {
   SobolSampler a(1, 10, 0), b(1, 11, 0), c(2, 10, 0);
   const float va = a.get_1d(), vb = b.get_1d(), vc = c.get_1d();
