@@ -118,54 +118,51 @@ TEST(RenderScene, CurvedWireShadesTheSegmentThatWasHit) {
   }
 }
 
+/// Rays down onto the bent wire x = a z^2 (radius 1) hit `traced` where they hit Embree's
+/// cubic B-spline of it, to within `tolerance` of the diameter along the normal (so along
+/// the ray within tolerance / cos: the offsets are at most 0.7 of the radius), with the
+/// B-spline's shading normal and tangent, not the facets'. `on_tube`: the hit point and
+/// the geometric normal are the exact tube's too.
+void expect_traces_bent_wire(const EmbreeScene& traced, const SceneDescription& s, double a, double tolerance,
+                             bool on_tube) {
+  EmbreeScene::Options as_bspline;
+  as_bspline.curves_as_chords = false;
+  const EmbreeScene bspline(s, {}, as_bspline);
+  const float along_ray = 1.5f * float(tolerance * 2.0) / 0.71f;
+  for (float z = 0.4f; z < 9.6f; z += 0.29f)
+    for (float offset : {-0.6f, -0.2f, 0.0f, 0.35f, 0.7f}) {
+      const Ray r = ray({float(a) * z * z + offset, 5, z}, {0, -1, 0});
+      const auto h = traced.intersect(r), ref = bspline.intersect(r);
+      ASSERT_TRUE(h && ref) << "z " << z << " offset " << offset;
+      EXPECT_NEAR(h->t, ref->t, along_ray) << "z " << z << " offset " << offset;
+      EXPECT_GT(dot(h->ns, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
+      EXPECT_GT(std::abs(dot(h->tangent, ref->tangent)), 1 - 1e-5f) << "z " << z;
+      if (!on_tube) continue;
+      EXPECT_LT(length(h->p - ref->p), along_ray) << "z " << z << " offset " << offset;
+      // The facet's own normal is off by up to pi / sides.
+      EXPECT_GT(dot(h->ng, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
+    }
+}
+
 TEST(RenderScene, ChordsTraceTheBSplineWithinTheirToleranceAndShadeItsNormal) {
-  // A strongly bent wire (x = a z^2, radius 1) traced as chords and as Embree's cubic
-  // B-spline: the same hits to within the chord tolerance, the same normals.
   constexpr double a = 0.08;
-  const SceneDescription s = bent_wire(a);
+  const SceneDescription s = bent_wire(a);  // the scenes keep references into it
   EmbreeScene::Options as_bspline, as_chords;
   as_bspline.curves_as_chords = false;
   as_chords.curves_as_tubes = false;
   const EmbreeScene chords(s, {}, as_chords), bspline(s, {}, as_bspline);
   ASSERT_FALSE(chords.traces_tubes());
   ASSERT_GT(chords.primitive_count(), bspline.primitive_count());  // really traced as chords
-  const float tolerance = float(EmbreeScene::kChordTolerance * 2.0);  // of the diameter
-  for (float z = 0.4f; z < 9.6f; z += 0.29f)
-    for (float offset : {-0.6f, -0.2f, 0.0f, 0.35f, 0.7f}) {
-      const Ray r = ray({float(a) * z * z + offset, 5, z}, {0, -1, 0});
-      const auto h = chords.intersect(r), ref = bspline.intersect(r);
-      ASSERT_TRUE(h && ref) << "z " << z << " offset " << offset;
-      // The surface within the tolerance along the normal, so along the ray within
-      // tolerance / cos (the offset is at most 0.7 of the radius).
-      EXPECT_NEAR(h->t, ref->t, 1.5f * tolerance / 0.71f) << "z " << z << " offset " << offset;
-      // Shading normal and tangent from the B-spline, not from the chord's facets.
-      EXPECT_GT(dot(h->ns, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
-      EXPECT_GT(std::abs(dot(h->tangent, ref->tangent)), 1 - 1e-5f) << "z " << z;
-    }
+  expect_traces_bent_wire(chords, s, a, EmbreeScene::kChordTolerance, false);
 }
 
 TEST(RenderScene, TubesTraceTheBSplineWithinTheirToleranceAndShadeOnIt) {
-  // The bent wire of the test above as quad tubes: the silhouette within the chord
-  // and facet tolerances, and each hit moved onto the exact tube and shaded there.
+  // Each hit is moved onto the exact tube and shaded there.
   constexpr double a = 0.08;
   const SceneDescription s = bent_wire(a);
-  EmbreeScene::Options as_bspline;
-  as_bspline.curves_as_chords = false;
-  const EmbreeScene tubes(s, {}, {}), bspline(s, {}, as_bspline);
+  const EmbreeScene tubes(s, {}, {});
   ASSERT_TRUE(tubes.traces_tubes());
-  const float tolerance = float((EmbreeScene::kChordTolerance + EmbreeScene::kTubeTolerance) * 2.0);
-  for (float z = 0.4f; z < 9.6f; z += 0.29f)
-    for (float offset : {-0.6f, -0.2f, 0.0f, 0.35f, 0.7f}) {
-      const Ray r = ray({float(a) * z * z + offset, 5, z}, {0, -1, 0});
-      const auto h = tubes.intersect(r), ref = bspline.intersect(r);
-      ASSERT_TRUE(h && ref) << "z " << z << " offset " << offset;
-      EXPECT_NEAR(h->t, ref->t, 1.5f * tolerance / 0.71f) << "z " << z << " offset " << offset;
-      EXPECT_LT(length(h->p - ref->p), 1.5f * tolerance / 0.71f) << "z " << z << " offset " << offset;
-      // The facet's own normal is off by up to pi / sides: these are the tube's.
-      EXPECT_GT(dot(h->ns, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
-      EXPECT_GT(dot(h->ng, ref->ns), 1 - 1e-5f) << "z " << z << " offset " << offset;
-      EXPECT_GT(std::abs(dot(h->tangent, ref->tangent)), 1 - 1e-5f) << "z " << z;
-    }
+  expect_traces_bent_wire(tubes, s, a, EmbreeScene::kChordTolerance + EmbreeScene::kTubeTolerance, true);
 }
 
 TEST(RenderScene, TubesOnlyWhereEveryWireFitsTheFlattenBudget) {
