@@ -104,16 +104,16 @@ RectLight::RectLight(const AreaLightDesc& desc, const Rgb& radiance_rgb) : AreaL
 }
 
 SphericalRectangle RectLight::spherical_rectangle(const Vec3f& p) const {
-  const Vec3d corner = Vec3d(center_) - Vec3d(frame_.s) * double(half_w_) - Vec3d(frame_.t) * double(half_h_);
-  return SphericalRectangle(Vec3d(p), corner, Vec3d(frame_.s), Vec3d(frame_.t), 2.0 * half_w_, 2.0 * half_h_);
+  const Vec3f corner = center_ - frame_.s * half_w_ - frame_.t * half_h_;
+  return SphericalRectangle(p, corner, frame_.s, frame_.t, 2 * half_w_, 2 * half_h_);
 }
 
-bool RectLight::by_solid_angle(const SphericalRectangle& r) const { return r.solid_angle() > 1e-4; }
+bool RectLight::by_solid_angle(const SphericalRectangle& r) const { return r.solid_angle() > SphericalRectangle::kMinSolidAngle; }
 
 std::optional<LightSample> RectLight::sample(const LightSampleContext& ctx, Sample2 u,
                                              const SampledWavelengths& lambda) const {
   const SphericalRectangle r = spherical_rectangle(ctx.p);
-  if (by_solid_angle(r)) return sample_at(ctx.p, Vec3f(r.sample(u)), float(1 / r.solid_angle()), lambda);
+  if (by_solid_angle(r)) return sample_at(ctx.p, r.sample(u), 1 / r.solid_angle(), lambda);
   const Vec3f q = center_ + frame_.s * ((2 * u.x - 1) * half_w_) + frame_.t * ((2 * u.y - 1) * half_h_);
   return sample_at(ctx.p, q, 0, lambda);
 }
@@ -125,7 +125,7 @@ float RectLight::pdf(const LightSampleContext& ctx, const Vec3f& wi) const {
   const float cos_emit = dot(frame_.n, wi);
   if (direction_weight(-cos_emit) == 0 || std::abs(cos_emit) < 1e-7f) return 0;
   const SphericalRectangle r = spherical_rectangle(ctx.p);
-  if (by_solid_angle(r)) return float(1 / r.solid_angle());
+  if (by_solid_angle(r)) return 1 / r.solid_angle();
   return *t * *t / (area_ * std::abs(cos_emit));
 }
 

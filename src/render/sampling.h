@@ -57,23 +57,26 @@ inline float power_heuristic(float pdf_taken, float pdf_other) {
 /// The rectangle {corner + a ex + b ey : 0 <= a <= len_x, 0 <= b <= len_y} seen from a
 /// point, sampled uniformly in solid angle: J. Urena, M. Fajardo, A. King, "An
 /// Area-Preserving Parametrization for Spherical Rectangles", EGSR 2013 (section 4 and
-/// the algorithm in its figure 7). Computed in double precision: the solid angle is a
-/// difference of angles that cancels for distant rectangles.
+/// the algorithm in its figure 7). In single precision: the solid angle is a difference
+/// of angles near 2 pi that keeps about 1e-6 sr absolute, so callers area-sample
+/// rectangles smaller than kMinSolidAngle (where area sampling is uniform in solid angle
+/// to within the light's extent over its distance anyway).
 class SphericalRectangle {
  public:
+  static constexpr float kMinSolidAngle = 1e-3f;
   /// ex, ey orthonormal; lengths > 0.
-  SphericalRectangle(const Vec3d& point, const Vec3d& corner, const Vec3d& ex, const Vec3d& ey, double len_x,
-                     double len_y);
+  SphericalRectangle(const Vec3f& point, const Vec3f& corner, const Vec3f& ex, const Vec3f& ey, float len_x,
+                     float len_y);
   /// Solid angle subtended (0 when the point lies in the rectangle's plane).
-  double solid_angle() const { return solid_angle_; }
+  float solid_angle() const { return solid_angle_; }
   /// The point on the rectangle for u in [0,1)^2; the density in solid angle is
   /// 1 / solid_angle() everywhere on the rectangle.
-  Vec3d sample(Sample2 u) const;
+  Vec3f sample(Sample2 u) const;
 
  private:
-  Vec3d o_, x_, y_, z_;
-  double x0_ = 0, y0_ = 0, z0_ = 0, x1_ = 0, y1_ = 0;
-  double b0_ = 0, b1_ = 0, k_ = 0, solid_angle_ = 0;
+  Vec3f o_, x_, y_, z_;
+  float x0_ = 0, y0_ = 0, z0_ = 0, x1_ = 0, y1_ = 0;
+  float b0_ = 0, b1_ = 0, k_ = 0, solid_angle_ = 0;
 };
 
 }  // namespace helix::render

@@ -95,18 +95,20 @@ double solid_angle_by_quadrature(const Vec3d& p, const Vec3d& corner, const Vec3
 
 TEST(RenderLights, SphericalRectangleSolidAngleAndWarpAreExact) {
   const Vec3d corner{-3, 1, 5}, ex = normalize(Vec3d{1, 0.2, 0}), ey = normalize(cross(Vec3d{0, 0, 1}, ex));
-  for (const Vec3d p : {Vec3d{0, 0, 0}, Vec3d{4, -2, 1}, Vec3d{-1, 3, 9}, Vec3d{0, 0, 4.9}}) {
-    const SphericalRectangle r(p, corner, ex, ey, 6, 2.5);
-    EXPECT_NEAR(r.solid_angle(), solid_angle_by_quadrature(p, corner, ex, ey, 6, 2.5), 2e-4 * r.solid_angle() + 1e-7);
-    // Samples land on the rectangle.
+  // Close up (solid angle near 2 pi) down to small (0.002 sr, just above the area-sampled).
+  for (const Vec3d p : {Vec3d{0, 0, 0}, Vec3d{4, -2, 1}, Vec3d{-1, 3, 9}, Vec3d{0, 0, 4.9}, Vec3d{40, -30, 130}}) {
+    const SphericalRectangle r(Vec3f(p), Vec3f(corner), Vec3f(ex), Vec3f(ey), 6, 2.5f);
+    const double exact = solid_angle_by_quadrature(p, corner, ex, ey, 6, 2.5);
+    EXPECT_NEAR(r.solid_angle(), exact, 2e-4 * exact + 2e-6) << "from " << p.x << " " << p.y << " " << p.z;
+    // Samples land on the rectangle, to float precision of the coordinates (~10).
     Pcg32 rng(3);
     for (int i = 0; i < 200; ++i) {
-      const Vec3d q = r.sample({rng.next_float(), rng.next_float()}) - corner;
-      EXPECT_NEAR(dot(q, cross(ex, ey)), 0, 1e-9);
-      EXPECT_GE(dot(q, ex), -1e-9);
-      EXPECT_LE(dot(q, ex), 6 + 1e-9);
-      EXPECT_GE(dot(q, ey), -1e-9);
-      EXPECT_LE(dot(q, ey), 2.5 + 1e-9);
+      const Vec3d q = Vec3d(r.sample({rng.next_float(), rng.next_float()})) - corner;
+      EXPECT_NEAR(dot(q, cross(ex, ey)), 0, 2e-5);
+      EXPECT_GE(dot(q, ex), -2e-5);
+      EXPECT_LE(dot(q, ex), 6 + 2e-5);
+      EXPECT_GE(dot(q, ey), -2e-5);
+      EXPECT_LE(dot(q, ey), 2.5 + 2e-5);
     }
   }
 }
