@@ -93,7 +93,10 @@ float cie_y(float l) { return table_lookup(l, [](int i) { return kCie1931[i][1];
 float cie_z(float l) { return table_lookup(l, [](int i) { return kCie1931[i][2]; }); }
 float cie_d65(float l) { return table_lookup(l, [](int i) { return kCieD65[i]; }); }
 float cie_y_integral() { return static_cast<float>(constants().y_integral); }
-float d65_unit_luminance(float l) { return static_cast<float>(cie_d65(l) / constants().d65_luminance); }
+float d65_unit_luminance(float l) {
+  static const float inverse_luminance = static_cast<float>(1 / constants().d65_luminance);  // computed once
+  return cie_d65(l) * inverse_luminance;
+}
 Xyz d65_white_xyz() { return constants().white; }
 
 SampledSpectrum sample_cie_x(const SampledWavelengths& w) { return {cie_x(w[0]), cie_x(w[1]), cie_x(w[2]), cie_x(w[3])}; }
@@ -188,11 +191,17 @@ struct RgbWavelengthTable {
       guide[std::size_t(j)] = std::uint16_t(bin);
     }
   }
-  float sample(float u) const {
+  struct Sample {
+    float lambda, pdf;
+  };
+  Sample sample(float u) const {
     int i = guide[std::min<std::size_t>(kGuide, std::size_t(u * kGuide))];
     while (i + 1 < kBins && cdf[std::size_t(i) + 1] <= double(u)) ++i;
     const double t = (double(u) - cdf[std::size_t(i)]) / std::max(1e-30, double(pdf[std::size_t(i)]));
-    return std::clamp(kLambdaMin + float(i) + float(std::clamp(t, 0.0, 1.0)), kLambdaMin, kLambdaMax);
+    const float lambda = std::clamp(kLambdaMin + float(i) + float(std::clamp(t, 0.0, 1.0)), kLambdaMin, kLambdaMax);
+    // The bin's density, as rgb_wavelength_pdf(lambda) gives it (lambda = kLambdaMax
+    // is in the last bin there too).
+    return {lambda, pdf[std::size_t(std::min(int(lambda - kLambdaMin), kBins - 1))]};
   }
 };
 
@@ -215,8 +224,9 @@ SampledWavelengths sample_rgb_wavelengths(float u) {
   for (int i = 0; i < kSpectrumSamples; ++i) {
     float up = u + static_cast<float>(i) / kSpectrumSamples;
     if (up >= 1) up -= 1;
-    s.lambda[i] = table.sample(up);
-    s.pdf[i] = rgb_wavelength_pdf(s.lambda[i]);
+    const auto [lambda, pdf] = table.sample(up);
+    s.lambda[i] = lambda;
+    s.pdf[i] = pdf;
   }
   return s;
 }
