@@ -9,6 +9,13 @@
 namespace helix::render {
 namespace {
 
+// Russian roulette (Arvo & Kirk 1990) plays only for paths whose throughput is below
+// this, with survival throughput / kRouletteThroughput. pbrt's survival = throughput
+// (1 here) cost 8% of the efficiency 1 / (relMSE x time) on the bench rope, where light
+// that bounces between metal wires keeps a sizeable part of the image beyond four
+// bounces; 1/4 takes 10% off its error for 3% more time (session 10's measurements).
+constexpr float kRouletteThroughput = 0.25f;
+
 bool finite(const Vec3f& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 /// The shading point as the light sampler sees it: the normal on the side of wo, and
@@ -205,7 +212,7 @@ RadianceSample PathIntegrator::sample(int x, int y, std::uint32_t sample_index, 
     prev = here;
 
     if (depth + 1 >= settings.russian_roulette_depth) {
-      const float survive = std::min(1.0f, beta.max_component());
+      const float survive = std::min(1.0f, beta.max_component() / kRouletteThroughput);
       if (u_rr >= survive) break;
       beta /= survive;
     }

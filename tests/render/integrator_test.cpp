@@ -197,6 +197,51 @@ TEST(RenderImage, WhiteFurnace) {
   }
 }
 
+// Grey furnace with Russian roulette from the first bounce: a convex grey object in a
+// uniform unit environment renders its albedo whatever the survival probability, as
+// long as the survivors are reweighted. Dark albedos put the throughput below the
+// roulette's threshold, so paths are terminated (without the reweighting, the
+// BSDF-sampled half of the light would be lost in part and the mean fall by ~30%).
+TEST(RenderImage, GreyFurnaceWithRussianRouletteFromTheFirstBounce) {
+  for (float albedo : {0.05f, 0.15f}) {
+    SceneDescription s;
+    MaterialDesc grey = test::white_diffuse();
+    grey.base_color = {albedo, albedo, albedo};
+    s.materials.push_back(grey);
+    PrototypeDesc p;
+    ShapeDesc shape;
+    shape.mesh = test::uv_sphere({0, 0, 0}, 5, 24, 48);
+    p.shapes.push_back(shape);
+    s.prototypes.push_back(p);
+    s.instances.push_back({});
+    s.camera.orbit = Orbit{0, 10, 0};
+    s.environment = EnvironmentDesc{};
+    s.settings.width = s.settings.height = 24;
+    s.settings.samples_per_pixel = s.settings.min_samples = 256;
+    s.settings.russian_roulette_depth = 1;
+    const RenderOutput out = render(s);
+    // Pixels whose filter footprint (radius 1.5) sees only the sphere: no sky at the rim.
+    const auto& id = out.find("id.material")->data;
+    const auto inside = [&](int x, int y) {
+      for (int j = y - 2; j <= y + 2; ++j)
+        for (int i = x - 2; i <= x + 2; ++i)
+          if (i < 0 || j < 0 || i >= out.width || j >= out.height || id[std::size_t(j * out.width + i)] != 0) return false;
+      return true;
+    };
+    double sum = 0;
+    int count = 0;
+    for (int y = 0; y < out.height; ++y)
+      for (int x = 0; x < out.width; ++x) {
+        if (!inside(x, y)) continue;
+        const std::size_t i = std::size_t(y * out.width + x);
+        sum += (out.find("R")->data[i] + out.find("G")->data[i] + out.find("B")->data[i]) / 3;
+        ++count;
+      }
+    ASSERT_GT(count, 50);
+    EXPECT_NEAR(sum / count, albedo, 0.03 * albedo) << "albedo " << albedo;
+  }
+}
+
 TEST(RenderImage, StudioBackdropModes) {
   SceneDescription s = test::small_scene(24, 8);
   s.area_lights.clear();
