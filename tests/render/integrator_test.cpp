@@ -165,35 +165,56 @@ TEST(RenderImage, NoNanOrInfWithExtremeInputs) {
     for (float v : c.data) ASSERT_TRUE(std::isfinite(v)) << c.name;
 }
 
+// One object of `material` in a uniform unit environment, seen from 10 units away.
+SceneDescription furnace_scene(const MaterialDesc& material, const ShapeDesc& shape) {
+  SceneDescription s;
+  s.materials.push_back(material);
+  PrototypeDesc p;
+  p.shapes.push_back(shape);
+  s.prototypes.push_back(p);
+  s.instances.push_back({});
+  s.camera.orbit = Orbit{0, 10, 0};
+  s.environment = EnvironmentDesc{};
+  s.settings.width = s.settings.height = 24;
+  return s;
+}
+
+// Mean of (R + G + B) / 3 over the pixels whose (2 margin + 1)^2 neighbourhood sees
+// material 0 only (a margin of 2 keeps the pixel filter's footprint off the sky).
+double mean_on_object(const RenderOutput& out, int margin, int* count) {
+  const auto& id = out.find("id.material")->data;
+  const auto on_object = [&](int x, int y) {
+    for (int j = y - margin; j <= y + margin; ++j)
+      for (int i = x - margin; i <= x + margin; ++i)
+        if (i < 0 || j < 0 || i >= out.width || j >= out.height || id[std::size_t(j * out.width + i)] != 0) return false;
+    return true;
+  };
+  double sum = 0;
+  *count = 0;
+  for (int y = 0; y < out.height; ++y)
+    for (int x = 0; x < out.width; ++x) {
+      if (!on_object(x, y)) continue;
+      const std::size_t i = std::size_t(y * out.width + x);
+      sum += (out.find("R")->data[i] + out.find("G")->data[i] + out.find("B")->data[i]) / 3;
+      ++*count;
+    }
+  return *count > 0 ? sum / *count : 0;
+}
+
 // White furnace: a white Lambertian object in a uniform unit environment renders 1.
 TEST(RenderImage, WhiteFurnace) {
   for (bool curve : {false, true}) {
-    SceneDescription s;
-    s.materials.push_back(test::white_diffuse());
-    PrototypeDesc p;
     ShapeDesc shape;
     if (curve) shape.curve = test::straight_wire(-6, 6, 3);
     else shape.mesh = test::uv_sphere({0, 0, 0}, 5, 24, 48);
-    p.shapes.push_back(shape);
-    s.prototypes.push_back(p);
-    s.instances.push_back({});
-    s.camera.orbit = Orbit{0, 10, 0};
-    s.environment = EnvironmentDesc{};
-    s.settings.width = s.settings.height = 24;
+    SceneDescription s = furnace_scene(test::white_diffuse(), shape);
     s.settings.samples_per_pixel = s.settings.min_samples = 64;
     s.settings.max_depth = 64;
     s.settings.russian_roulette_depth = 3;
-    const RenderOutput out = render(s);
-    double sum = 0;
     int count = 0;
-    const auto& id = out.find("id.material")->data;
-    for (std::size_t i = 0; i < id.size(); ++i) {
-      if (id[i] != 0) continue;
-      sum += (out.find("R")->data[i] + out.find("G")->data[i] + out.find("B")->data[i]) / 3;
-      ++count;
-    }
+    const double mean = mean_on_object(render(s), 0, &count);
     ASSERT_GT(count, 50);
-    EXPECT_NEAR(sum / count, 1.0, 0.02) << (curve ? "curve" : "mesh");
+    EXPECT_NEAR(mean, 1.0, 0.02) << (curve ? "curve" : "mesh");
   }
 }
 
@@ -204,41 +225,17 @@ TEST(RenderImage, WhiteFurnace) {
 // BSDF-sampled half of the light would be lost in part and the mean fall by ~30%).
 TEST(RenderImage, GreyFurnaceWithRussianRouletteFromTheFirstBounce) {
   for (float albedo : {0.05f, 0.15f}) {
-    SceneDescription s;
     MaterialDesc grey = test::white_diffuse();
     grey.base_color = {albedo, albedo, albedo};
-    s.materials.push_back(grey);
-    PrototypeDesc p;
-    ShapeDesc shape;
-    shape.mesh = test::uv_sphere({0, 0, 0}, 5, 24, 48);
-    p.shapes.push_back(shape);
-    s.prototypes.push_back(p);
-    s.instances.push_back({});
-    s.camera.orbit = Orbit{0, 10, 0};
-    s.environment = EnvironmentDesc{};
-    s.settings.width = s.settings.height = 24;
+    ShapeDesc sphere;
+    sphere.mesh = test::uv_sphere({0, 0, 0}, 5, 24, 48);
+    SceneDescription s = furnace_scene(grey, sphere);
     s.settings.samples_per_pixel = s.settings.min_samples = 256;
     s.settings.russian_roulette_depth = 1;
-    const RenderOutput out = render(s);
-    // Pixels whose filter footprint (radius 1.5) sees only the sphere: no sky at the rim.
-    const auto& id = out.find("id.material")->data;
-    const auto inside = [&](int x, int y) {
-      for (int j = y - 2; j <= y + 2; ++j)
-        for (int i = x - 2; i <= x + 2; ++i)
-          if (i < 0 || j < 0 || i >= out.width || j >= out.height || id[std::size_t(j * out.width + i)] != 0) return false;
-      return true;
-    };
-    double sum = 0;
     int count = 0;
-    for (int y = 0; y < out.height; ++y)
-      for (int x = 0; x < out.width; ++x) {
-        if (!inside(x, y)) continue;
-        const std::size_t i = std::size_t(y * out.width + x);
-        sum += (out.find("R")->data[i] + out.find("G")->data[i] + out.find("B")->data[i]) / 3;
-        ++count;
-      }
+    const double mean = mean_on_object(render(s), 2, &count);
     ASSERT_GT(count, 50);
-    EXPECT_NEAR(sum / count, albedo, 0.03 * albedo) << "albedo " << albedo;
+    EXPECT_NEAR(mean, albedo, 0.03 * albedo) << "albedo " << albedo;
   }
 }
 
