@@ -11,9 +11,10 @@ namespace {
 
 // Russian roulette (Arvo & Kirk 1990) plays only for paths whose throughput is below
 // this, with survival throughput / kRouletteThroughput. pbrt's survival = throughput
-// (1 here) cost 8% of the efficiency 1 / (relMSE x time) on the bench rope, where light
-// that bounces between metal wires keeps a sizeable part of the image beyond four
-// bounces; 1/4 takes 10% off its error for 3% more time (session 10's measurements).
+// (1 here) cost 8% of the efficiency 1 / (relMSE x time) on the bench rope of
+// tests/bench/side_by_side, where light that bounces between metal wires keeps a
+// sizeable part of the image beyond four bounces; 1/4 takes 10% off its error for about
+// 4% more time.
 constexpr float kRouletteThroughput = 0.25f;
 
 bool finite(const Vec3f& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
