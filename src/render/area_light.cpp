@@ -108,7 +108,9 @@ SphericalRectangle RectLight::spherical_rectangle(const Vec3f& p) const {
   return SphericalRectangle(p, corner, frame_.s, frame_.t, 2 * half_w_, 2 * half_h_);
 }
 
-bool RectLight::by_solid_angle(const SphericalRectangle& r) const { return r.solid_angle() > SphericalRectangle::kMinSolidAngle; }
+bool RectLight::by_solid_angle(const SphericalRectangle& r) const {
+  return r.solid_angle() > SphericalRectangle::kMinSolidAngle;
+}
 
 std::optional<LightSample> RectLight::sample(const LightSampleContext& ctx, Sample2 u,
                                              const SampledWavelengths& lambda) const {

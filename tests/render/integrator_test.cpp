@@ -186,7 +186,8 @@ double mean_on_object(const RenderOutput& out, int margin, int* count) {
   const auto on_object = [&](int x, int y) {
     for (int j = y - margin; j <= y + margin; ++j)
       for (int i = x - margin; i <= x + margin; ++i)
-        if (i < 0 || j < 0 || i >= out.width || j >= out.height || id[std::size_t(j * out.width + i)] != 0) return false;
+        if (i < 0 || j < 0 || i >= out.width || j >= out.height || id[std::size_t(j * out.width + i)] != 0)
+          return false;
     return true;
   };
   double sum = 0;
