@@ -53,6 +53,48 @@ std::uint32_t id_bits(float id) {
   return static_cast<std::uint32_t>(static_cast<std::int32_t>(rounded));
 }
 
+/// Sums of `v` over the (2r+1)^2 window of each pixel, clipped to the image.
+std::vector<double> window_sums(const float* v, int width, int height, int r) {
+  std::vector<double> rows(std::size_t(width) * height), out(rows.size());
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      double s = 0;
+      for (int i = std::max(0, x - r); i <= std::min(width - 1, x + r); ++i) s += v[std::size_t(y) * width + i];
+      rows[std::size_t(y) * width + x] = s;
+    }
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      double s = 0;
+      for (int j = std::max(0, y - r); j <= std::min(height - 1, y + r); ++j) s += rows[std::size_t(j) * width + x];
+      out[std::size_t(y) * width + x] = s;
+    }
+  return out;
+}
+
+/// The variance of a half buffer's mean, on the scale the filters compare the halves'
+/// differences with. variance.* is the pixel mean's, estimated from blocks of samples
+/// that are Sobol nets (helix/render/film_sums.h); the even and odd halves are less
+/// well stratified and negatively correlated. So the pixel's variance is scaled, over a
+/// 5x5 window, to the halves' own squared difference / 2 (for independent halves, twice
+/// the pixel mean's variance).
+Planes half_buffer_variance(const Planes (&half)[2], const Planes& pixel_variance) {
+  constexpr int kRadius = 2;
+  const int w = pixel_variance.width, h = pixel_variance.height;
+  Planes out(w, h, pixel_variance.channels);
+  std::vector<float> spread(out.plane_size());
+  for (int c = 0; c < out.channels; ++c) {
+    const float *a = half[0].plane(c), *b = half[1].plane(c), *v = pixel_variance.plane(c);
+    for (std::size_t p = 0; p < spread.size(); ++p) spread[p] = 0.5f * (a[p] - b[p]) * (a[p] - b[p]);
+    const std::vector<double> sum_spread = window_sums(spread.data(), w, h, kRadius);
+    const std::vector<double> sum_variance = window_sums(v, w, h, kRadius);
+    for (std::size_t p = 0; p < spread.size(); ++p) {
+      const double ratio = sum_variance[p] > 0 ? sum_spread[p] / sum_variance[p] : 0.0;
+      out.plane(c)[p] = float(std::clamp(double(v[p]) * ratio, 0.0, double(kMaxVariance)));
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<std::string>& required_channels() {
@@ -102,8 +144,9 @@ DenoiseInputs read_inputs(const image::Image& image, bool use_ids) {
   in.half[0] = gather(image, {"half0.R", "half0.G", "half0.B"});
   in.half[1] = gather(image, {"half1.R", "half1.G", "half1.B"});
   for (Planes& half : in.half) bound(half, -kMaxColour, kMaxColour);
-  in.half_variance = gather(image, {"variance.R", "variance.G", "variance.B"});
-  for (float& v : in.half_variance.data) v = 2.0f * std::clamp(v, 0.0f, kMaxVariance);
+  Planes pixel_variance = gather(image, {"variance.R", "variance.G", "variance.B"});
+  bound(pixel_variance, 0.0f, kMaxVariance);
+  in.half_variance = half_buffer_variance(in.half, pixel_variance);
   in.albedo = gather(image, {"albedo.R", "albedo.G", "albedo.B"});
   in.normal = gather(image, {"N.X", "N.Y", "N.Z"});
   bound(in.albedo, -kMaxFeature, kMaxFeature);

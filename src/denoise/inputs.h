@@ -10,7 +10,7 @@ namespace helix::denoise {
 struct DenoiseInputs {
   int width = 0, height = 0;
   Planes half[2];         // 3 channels each: the means of the even and odd samples
-  Planes half_variance;   // 3 channels: variance of one half's mean (twice the pixel mean's)
+  Planes half_variance;   // 3 channels: variance of one half's mean (from their difference)
   Planes albedo, normal;  // 3 channels each
   Planes depth;           // 1 channel; where nothing was hit, the farthest hit depth
   Planes albedo_variance, normal_variance, depth_variance;  // 1 channel each

@@ -22,6 +22,10 @@ void visit_fields(Pixel& p, Visit&& visit) {
   for (int c = 0; c < 3; ++c) visit(kRadianceSq[c], p.radiance.sum_sq[c]);
   for (int c = 0; c < 3; ++c) visit(kEven[c], p.even[c]);
   visit("film.even_samples", p.even_samples);
+  static constexpr const char* kBlock[3] = {"film.block.R", "film.block.G", "film.block.B"};
+  for (int c = 0; c < 3; ++c) visit(kBlock[c], p.block[c]);
+  visit("film.block_samples", p.block_samples);
+  visit("film.block_log2", p.block_log2);
   visit("film.alpha", p.alpha);
   for (int c = 0; c < 3; ++c) visit(kAlbedoSum[c], p.albedo.sum[c]);
   for (int c = 0; c < 3; ++c) visit(kAlbedoSq[c], p.albedo.sum_sq[c]);

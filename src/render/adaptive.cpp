@@ -24,11 +24,11 @@ double window_sum(int x, int y, int radius, int width, int height, F f) {
   return s;
 }
 
-/// Variance of the mean from the difference d of the two half means (of the pixel's
-/// even- and odd-indexed samples).
-double variance_from_halves(double d, const PixelSums& p) {
-  const double ne = p.even_samples, no = p.samples - p.even_samples;
-  return ne < 1 || no < 1 ? 0.0 : d * d / (double(p.samples) * (1 / ne + 1 / no));
+/// Variance of the mean from the difference d of the means of the pixel's newest block
+/// of samples and of those before it.
+double variance_from_split(double d, const PixelSums& p) {
+  const double nb = p.block_samples, na = double(p.samples) - nb;
+  return na < 1 || nb < 1 ? 0.0 : d * d / (double(p.samples) * (1 / na + 1 / nb));
 }
 
 /// i.i.d. variance of the mean of one channel (many degrees of freedom).
@@ -43,23 +43,23 @@ double luminance_iid_variance(const PixelSums& p) {
   return sqr(kRec709LuminanceR * std::sqrt(iid_variance(p, 0)) + kRec709LuminanceG * std::sqrt(iid_variance(p, 1)) +
              kRec709LuminanceB * std::sqrt(iid_variance(p, 2)));
 }
-double luminance_half_variance(const PixelSums& p) {
-  return variance_from_halves(luminance_of(p.even_mean(0), p.even_mean(1), p.even_mean(2)) -
-                                  luminance_of(p.odd_mean(0), p.odd_mean(1), p.odd_mean(2)),
-                              p);
+double luminance_split_variance(const PixelSums& p) {
+  return variance_from_split(luminance_of(p.block_mean(0), p.block_mean(1), p.block_mean(2)) -
+                                 luminance_of(p.before_block_mean(0), p.before_block_mean(1), p.before_block_mean(2)),
+                             p);
 }
 
-/// The i.i.d. variances scaled by the ratio of the half-buffer estimates to them over
-/// a 5x5 window: many degrees of freedom, and the stratified samples' efficiency there.
-std::vector<double> scaled_by_local_ratio(const std::vector<double>& iid, const std::vector<double>& half, int width,
+/// The i.i.d. variances scaled by the ratio of the split estimates to them over a 5x5
+/// window: many degrees of freedom, and the stratified samples' efficiency there.
+std::vector<double> scaled_by_local_ratio(const std::vector<double>& iid, const std::vector<double>& split, int width,
                                           int height) {
   const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
   std::vector<double> out(iid.size());
   for (int y = 0; y < height; ++y)
     for (int x = 0; x < width; ++x) {
       const double sum_iid = window_sum(x, y, 2, width, height, [&](int i, int j) { return iid[index(i, j)]; });
-      const double sum_half = window_sum(x, y, 2, width, height, [&](int i, int j) { return half[index(i, j)]; });
-      const double ratio = sum_iid > 0 && std::isfinite(sum_iid) ? sum_half / sum_iid : 1.0;
+      const double sum_split = window_sum(x, y, 2, width, height, [&](int i, int j) { return split[index(i, j)]; });
+      const double ratio = sum_iid > 0 && std::isfinite(sum_iid) ? sum_split / sum_iid : 1.0;
       const double v = iid[index(x, y)] * (std::isfinite(ratio) ? ratio : 1.0);
       out[index(x, y)] = std::isfinite(v) ? v : 0.0;
     }
@@ -68,18 +68,18 @@ std::vector<double> scaled_by_local_ratio(const std::vector<double>& iid, const 
 
 }  // namespace
 
-double half_buffer_variance(const PixelSums& p, int c) {
-  return variance_from_halves(p.even_mean(c) - p.odd_mean(c), p);
+double split_variance(const PixelSums& p, int c) {
+  return variance_from_split(p.block_mean(c) - p.before_block_mean(c), p);
 }
 
 std::vector<double> marginal_gain(const std::vector<PixelSums>& pixels, int width, int height) {
   const auto index = [&](int x, int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
-  std::vector<double> iid(pixels.size()), half(pixels.size());
+  std::vector<double> iid(pixels.size()), split(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     iid[i] = luminance_iid_variance(pixels[i]);
-    half[i] = luminance_half_variance(pixels[i]);
+    split[i] = luminance_split_variance(pixels[i]);
   }
-  const std::vector<double> variance = scaled_by_local_ratio(iid, half, width, height);
+  const std::vector<double> variance = scaled_by_local_ratio(iid, split, width, height);
   std::vector<double> gain(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     const PixelSums& p = pixels[i];
@@ -119,12 +119,12 @@ void rest_quiet_half(const std::vector<PixelSums>& pixels, std::vector<PixelProg
 }
 
 std::vector<float> pixel_variance(const std::vector<PixelSums>& pixels, int width, int height, int c) {
-  std::vector<double> iid(pixels.size()), half(pixels.size());
+  std::vector<double> iid(pixels.size()), split(pixels.size());
   for (std::size_t i = 0; i < pixels.size(); ++i) {
     iid[i] = iid_variance(pixels[i], c);
-    half[i] = half_buffer_variance(pixels[i], c);
+    split[i] = split_variance(pixels[i], c);
   }
-  const std::vector<double> variance = scaled_by_local_ratio(iid, half, width, height);
+  const std::vector<double> variance = scaled_by_local_ratio(iid, split, width, height);
   std::vector<float> out(variance.size());
   for (std::size_t i = 0; i < variance.size(); ++i) out[i] = float(std::clamp(variance[i], 0.0, 1e30));
   return out;

@@ -1,7 +1,8 @@
 #pragma once
-// Error estimates from the two half buffers (even- and odd-indexed samples of each
-// pixel), used by adaptive sampling and by the variance AOV. A single pixel's
-// half-buffer difference is a one-degree-of-freedom estimate, far too noisy to stop a
+// Error estimates from two parts of each pixel's samples, used by adaptive sampling and
+// by the variance AOV: its newest power-of-two block of sample indices and the block
+// before it (film_sums.h says why not the even and odd half buffers). A single pixel's
+// difference of the two is a one-degree-of-freedom estimate, far too noisy to stop a
 // pixel on; as Dammertz et al. ("A Hierarchical Automatic Stopping Condition for Monte
 // Carlo Global Illumination", WSCG 2010) and Cycles do, the error is pooled over a
 // window, and a pixel stops only when every pixel of its neighbourhood has converged.
@@ -25,14 +26,15 @@ struct PixelProgress {
   bool resting = false;    // takes none in the current round (time-limited adaptivity)
 };
 
-/// Variance of a pixel's mean radiance in channel c from its half buffers:
-/// (m_even - m_odd)^2 / (n (1/n_even + 1/n_odd)), exact in expectation for i.i.d.
-/// samples, and following the faster convergence of stratified ones.
-double half_buffer_variance(const PixelSums& p, int c);
+/// Variance of a pixel's mean radiance in channel c from its split into the newest
+/// block of samples (b of them, mean m_b) and those before it (a, m_a):
+/// (m_a - m_b)^2 / (n (1/a + 1/b)), exact in expectation for i.i.d. samples, and for
+/// Sobol points following their faster convergence.
+double split_variance(const PixelSums& p, int c);
 
 /// Expected loss of squared relative error per further sample, e^2 / N, with e^2 the
 /// pixel's i.i.d. luminance variance (many degrees of freedom) scaled by the 5x5-window
-/// ratio of the half-buffer estimate to it, relative to max(Y, ~0.1)^2; dilated to the
+/// ratio of the split estimate to it, relative to max(Y, ~0.1)^2; dilated to the
 /// 3x3 neighbourhood's largest (so that no pixel rests while its neighbours are noisy).
 std::vector<double> marginal_gain(const std::vector<PixelSums>& pixels, int width, int height);
 
@@ -48,8 +50,7 @@ void rest_quiet_half(const std::vector<PixelSums>& pixels, std::vector<PixelProg
 
 /// Per-pixel variance of the mean for channel c: the i.i.d. estimate (many degrees of
 /// freedom, but too large for Owen-scrambled Sobol points) times the ratio of the
-/// half-buffer estimate to it pooled over a 5x5 window (the efficiency of the sampler
-/// there).
+/// split estimate to it pooled over a 5x5 window (the efficiency of the sampler there).
 std::vector<float> pixel_variance(const std::vector<PixelSums>& pixels, int width, int height, int c);
 
 }  // namespace helix::render

@@ -65,6 +65,27 @@ Sample2 FilterSampler::sample(Sample2 u) const {
   return {(2 * invert(u.x) - 1) * radius_, (2 * invert(u.y) - 1) * radius_};
 }
 
+namespace {
+
+/// k with 2^k <= index < 2^(k+1); -1 for index 0.
+std::int32_t block_log2_of(std::uint32_t index) { return index == 0 ? -1 : 31 - __builtin_clz(index); }
+
+/// Starts a newer block, or adds to the newest; a sample of an older block (indices
+/// arrive in increasing order, so none does) would count only before the block.
+void add_to_block(PixelSums& p, const float (&c)[3], std::uint32_t index) {
+  const std::int32_t k = block_log2_of(index);
+  if (k < 0 || k < p.block_log2) return;
+  if (k > p.block_log2) {
+    p.block_log2 = k;
+    p.block_samples = 0;
+    for (double& b : p.block) b = 0;
+  }
+  for (int i = 0; i < 3; ++i) p.block[i] += c[i];
+  ++p.block_samples;
+}
+
+}  // namespace
+
 void add_sample(PixelSums& p, const RadianceSample& s, std::uint32_t index) {
   const float c[3] = {s.radiance.r, s.radiance.g, s.radiance.b};
   p.radiance.add(c);
@@ -72,6 +93,7 @@ void add_sample(PixelSums& p, const RadianceSample& s, std::uint32_t index) {
     for (int i = 0; i < 3; ++i) p.even[i] += c[i];
     ++p.even_samples;
   }
+  add_to_block(p, c, index);
   p.alpha += s.alpha;
   p.albedo.add({s.albedo.r, s.albedo.g, s.albedo.b});
   p.normal.add({s.normal.x, s.normal.y, s.normal.z});
@@ -100,6 +122,16 @@ void PixelSums::merge(const PixelSums& later) {
   radiance.merge(later.radiance);
   for (int i = 0; i < 3; ++i) even[i] += later.even[i];
   even_samples += later.even_samples;
+  // The later range's newest block is the merged one's; if it is this pixel's newest
+  // too, both hold samples of it.
+  if (later.block_log2 > block_log2) {
+    std::copy(later.block, later.block + 3, block);
+    block_samples = later.block_samples;
+    block_log2 = later.block_log2;
+  } else if (later.block_log2 == block_log2 && later.block_log2 >= 0) {
+    for (int i = 0; i < 3; ++i) block[i] += later.block[i];
+    block_samples += later.block_samples;
+  }
   alpha += later.alpha;
   albedo.merge(later.albedo);
   normal.merge(later.normal);

@@ -56,6 +56,31 @@ TEST(Denoise, NoiseFreeImageIsKept) {
   EXPECT_LT(worst, 1e-3);
 }
 
+TEST(Denoise, HalfBufferNoiseIsReadFromTheHalvesNotFromTheVarianceScale) {
+  // The variance AOV gives the shape of the noise; its scale is taken from the halves'
+  // own difference (Helix's variance.* and the even / odd halves are estimated
+  // differently: adaptive.h). So a variance AOV 4x too large or too small gives the
+  // same image, and one that is right gives the noise-level result.
+  Synthetic s;
+  s.sigma = 0.2f;
+  s.colour = [](int x, int y) { return Rgb{0.2f + 0.01f * float(x), 0.5f, 0.3f + 0.005f * float(y)}; };
+  const image::Image in = make_render(s);
+  const image::Image reference = denoise(in);
+  for (const float scale : {0.25f, 4.0f}) {
+    image::Image scaled = in;
+    for (const char* name : {"variance.R", "variance.G", "variance.B"})
+      for (int y = 0; y < in.height; ++y)
+        for (int x = 0; x < in.width; ++x) scaled.at(x, y, in.channel_index(name)) *= scale;
+    const image::Image out = denoise(scaled);
+    double largest = 0;
+    for (int y = 0; y < in.height; ++y)
+      for (int x = 0; x < in.width; ++x)
+        largest = std::max(largest, std::fabs(double(value(out, x, y, "G")) - value(reference, x, y, "G")));
+    EXPECT_LT(largest, 1e-4) << "variance x " << scale;
+  }
+  EXPECT_LT(rms_error(reference, s), rms_error(in, s) / 3.0);
+}
+
 TEST(Denoise, ConstantColourConvergesAsNoiseFalls) {
   double previous = 1e30;
   for (const float sigma : {0.4f, 0.2f, 0.1f, 0.05f}) {

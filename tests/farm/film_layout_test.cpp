@@ -18,6 +18,7 @@ render::PixelSums odd_pixel() {
     p.radiance.sum[c] = next();
     p.radiance.sum_sq[c] = next();
     p.even[c] = next();
+    p.block[c] = next();
     p.albedo.sum[c] = next();
     p.albedo.sum_sq[c] = next();
     p.normal.sum[c] = -next();
@@ -26,6 +27,8 @@ render::PixelSums odd_pixel() {
   p.depth.sum[0] = next();
   p.depth.sum_sq[0] = 1e300;
   p.even_samples = 7;
+  p.block_samples = 5;
+  p.block_log2 = 3;
   p.samples = 13;
   p.alpha = 0.3f;
   p.catcher_unoccluded = 1.5f;
@@ -48,6 +51,7 @@ TEST(FilmLayout, EveryFieldComesBackBitForBit) {
     EXPECT_EQ(q.radiance.sum[c], p.radiance.sum[c]);
     EXPECT_EQ(q.radiance.sum_sq[c], p.radiance.sum_sq[c]);
     EXPECT_EQ(q.even[c], p.even[c]);
+    EXPECT_EQ(q.block[c], p.block[c]);
     EXPECT_EQ(q.albedo.sum[c], p.albedo.sum[c]);
     EXPECT_EQ(q.albedo.sum_sq[c], p.albedo.sum_sq[c]);
     EXPECT_EQ(q.normal.sum[c], p.normal.sum[c]);
@@ -56,6 +60,8 @@ TEST(FilmLayout, EveryFieldComesBackBitForBit) {
   EXPECT_EQ(q.depth.sum[0], p.depth.sum[0]);
   EXPECT_EQ(q.depth.sum_sq[0], p.depth.sum_sq[0]);
   EXPECT_EQ(q.even_samples, p.even_samples);
+  EXPECT_EQ(q.block_samples, p.block_samples);
+  EXPECT_EQ(q.block_log2, p.block_log2);
   EXPECT_EQ(q.samples, p.samples);
   EXPECT_EQ(q.alpha, p.alpha);
   EXPECT_EQ(q.catcher_unoccluded, p.catcher_unoccluded);
@@ -70,8 +76,8 @@ TEST(FilmLayout, EveryFieldComesBackBitForBit) {
 TEST(FilmLayout, NamesAreUniqueAndDoublesTakeTwoWords) {
   const auto& names = film_channel_names();
   EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
-  // 23 doubles (two words each), 4 floats, 3 unsigned and 3 signed counters / ids.
-  EXPECT_EQ(names.size(), 23u * 2 + 4 + 3 + 3);
+  // 26 doubles (two words each), 4 floats, 4 unsigned and 4 signed counters / ids.
+  EXPECT_EQ(names.size(), 26u * 2 + 4 + 4 + 4);
   EXPECT_EQ(names.front(), "film.radiance.sum.R.hi");
   EXPECT_EQ(names[1], "film.radiance.sum.R.lo");
 }

@@ -35,14 +35,22 @@ struct Moments {
   }
 };
 
-/// A pixel's accumulators. Samples are split by the parity of their (global) index into
-/// two half buffers (each a well-stratified half of the pixel's Sobol points), whose
-/// difference estimates the error of the pixel (adaptive sampling, variance AOV, the
-/// denoiser's cross-filtering).
+/// A pixel's accumulators. Samples are split two ways by their (global) index:
+///  - by parity, into the two half buffers of the denoiser's cross-filtering;
+///  - into the newest power-of-two block of indices [2^k, 2^(k+1)) and the complete block
+///    [0, 2^k) before it, whose difference estimates the pixel's error (variance AOV,
+///    adaptive sampling). Each of these blocks is a Sobol net over the whole sampling
+///    domain; the even and odd samples are not (in every dimension pair the even ones
+///    fill one half of the first coordinate), so the two half buffers are negatively
+///    correlated and their difference overstated the error 2.5x on the bench rope's
+///    wires and 4x on its floor, the blocks' by 1.0-1.3x (8 seeds at 64 spp).
 struct PixelSums {
   Moments<3> radiance;
   double even[3] = {0, 0, 0};      // radiance sum of the even-indexed samples
   std::uint32_t even_samples = 0;  // how many samples had an even index
+  double block[3] = {0, 0, 0};     // radiance sum of the newest block's samples
+  std::uint32_t block_samples = 0;
+  std::int32_t block_log2 = -1;    // k of the newest block; -1: none (sample 0 only)
   float alpha = 0;
   Moments<3> albedo, normal;
   Moments<1> depth;
@@ -59,6 +67,12 @@ struct PixelSums {
   double odd_mean(int c) const {
     const std::uint32_t odd = samples - even_samples;
     return odd ? (radiance.sum[c] - even[c]) / odd : 0.0;
+  }
+  /// Means of the newest block's samples and of the samples before it.
+  double block_mean(int c) const { return block_samples ? block[c] / block_samples : 0.0; }
+  double before_block_mean(int c) const {
+    const std::uint32_t before = samples - block_samples;
+    return before ? (radiance.sum[c] - block[c]) / before : 0.0;
   }
   /// Adds the sums of `later`, a range of samples that comes after this pixel's; the
   /// first-sample features stay this pixel's unless it has no samples yet.
