@@ -13,17 +13,23 @@
 namespace helix::render {
 namespace {
 
-// A pixel of n samples of grey value mean +- noise (uniform), seeded per pixel.
-PixelSums pixel(float mean, float noise, std::uint32_t n, std::uint64_t seed) {
+// A pixel of the samples first..last-1 of grey value value(i).
+template <class Value>
+PixelSums grey_pixel(std::uint32_t first, std::uint32_t last, Value value) {
   PixelSums p;
-  Pcg32 rng(seed);
-  for (std::uint32_t i = 0; i < n; ++i) {
+  for (std::uint32_t i = first; i < last; ++i) {
     RadianceSample s;
-    const float v = mean + noise * (2 * rng.next_float() - 1);
+    const float v = value(i);
     s.radiance = {v, v, v};
     add_sample(p, s, i);
   }
   return p;
+}
+
+// A pixel of n samples of grey value mean +- noise (uniform), seeded per pixel.
+PixelSums pixel(float mean, float noise, std::uint32_t n, std::uint64_t seed) {
+  Pcg32 rng(seed);
+  return grey_pixel(0, n, [&](std::uint32_t) { return mean + noise * (2 * rng.next_float() - 1); });
 }
 
 TEST(Adaptive, SplitVarianceIsUnbiasedForIndependentSamples) {
@@ -43,18 +49,13 @@ TEST(Adaptive, SplitVarianceIsUnbiasedForIndependentSamples) {
 // edge and a penumbra, the kind of integrand Owen-scrambled points converge on faster
 // than i.i.d. ones.
 PixelSums sobol_pixel(std::uint64_t pixel_index, std::uint32_t n) {
-  PixelSums p;
-  for (std::uint32_t i = 0; i < n; ++i) {
+  return grey_pixel(0, n, [&](std::uint32_t i) {
     SobolSampler sampler(7, pixel_index, i);
     const Sample2 u = sampler.get_2d();
     const float light = sampler.get_1d();
     const float disk = (u.x - 0.3f) * (u.x - 0.3f) + (u.y - 0.4f) * (u.y - 0.4f) < 0.2f ? 1.0f : 0.2f;
-    RadianceSample s;
-    const float v = disk * (light < 0.6f ? 1.0f : 0.3f);
-    s.radiance = {v, v, v};
-    add_sample(p, s, i);
-  }
-  return p;
+    return disk * (light < 0.6f ? 1.0f : 0.3f);
+  });
 }
 
 TEST(Adaptive, SplitVarianceFollowsTheErrorOfSobolPoints) {
@@ -124,14 +125,7 @@ TEST(Adaptive, VarianceAovFollowsTheSplitEstimate) {
   // Samples 0-7 at +d, 8-15 at -d: the i.i.d. estimate sees about d^2 / n, the split into
   // the newest block (8-15) and the samples before it sees the full difference 2d.
   const int w = 6, h = 6;
-  std::vector<PixelSums> pixels(w * h);
-  for (PixelSums& p : pixels)
-    for (std::uint32_t i = 0; i < 16; ++i) {
-      RadianceSample s;
-      const float v = 0.5f + (i >= 8 ? -0.1f : 0.1f);
-      s.radiance = {v, v, v};
-      add_sample(p, s, i);
-    }
+  const std::vector<PixelSums> pixels(w * h, grey_pixel(0, 16, [](std::uint32_t i) { return i >= 8 ? 0.4f : 0.6f; }));
   EXPECT_EQ(pixels[0].block_samples, 8u);
   EXPECT_EQ(pixels[0].block_log2, 3);
   const std::vector<float> v = pixel_variance(pixels, w, h, 0);
@@ -143,13 +137,7 @@ TEST(Adaptive, MergedSampleRangesKeepTheNewestBlock) {
   // Samples 0-19 rendered as 0-5, 6-11 and 12-19 (as farm parts): the merged sums hold
   // the block 16-19 as the single render's do.
   const auto range = [](std::uint32_t first, std::uint32_t last) {
-    PixelSums p;
-    for (std::uint32_t i = first; i < last; ++i) {
-      RadianceSample s;
-      s.radiance = {float(i), 2.0f * float(i), 0.5f};
-      add_sample(p, s, i);
-    }
-    return p;
+    return grey_pixel(first, last, [](std::uint32_t i) { return float(i); });
   };
   const PixelSums whole = range(0, 20);
   PixelSums merged = range(0, 6);
@@ -158,7 +146,8 @@ TEST(Adaptive, MergedSampleRangesKeepTheNewestBlock) {
   EXPECT_EQ(merged.block_log2, whole.block_log2);
   EXPECT_EQ(merged.block_samples, 4u);
   EXPECT_EQ(merged.block_samples, whole.block_samples);
-  for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(merged.block[c], whole.block[c]);
+  EXPECT_DOUBLE_EQ(merged.block[0], whole.block[0]);
+  EXPECT_DOUBLE_EQ(merged.block[0], 16.0 + 17 + 18 + 19);
   // A part within the newest block of the one before it adds to that block.
   PixelSums within = range(16, 18);
   within.merge(range(18, 20));
